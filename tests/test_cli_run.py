@@ -7,6 +7,7 @@ import pytest
 import xarray as xr
 
 from wearlife import results
+from wearlife.cases.wec import SEED1_TABLE1
 from wearlife.cli import main
 
 EXPECTED_FILES = {
@@ -43,10 +44,17 @@ def test_run_example_writes_results(example_case, tmp_path):
     ds.close()
 
 
-def test_demo_runs_bundled_case(tmp_path):
+def test_demo_runs_the_published_machine_inside_table_1(tmp_path, capsys):
+    """The demo is the paper's machine: its one record meets the heave-std and life bands."""
     out = tmp_path / "demo"
     assert main(["demo", "-o", str(out)]) == 0
-    assert (out / "summary.json").is_file()
+    summary = json.loads((out / "summary.json").read_text())
+    std = summary["statistics"]["position"]["std"]
+    assert abs(std / SEED1_TABLE1["statistics.position.std"] - 1.0) <= 0.15
+    assert abs(summary["life"]["hours"] / 3307.0 - 1.0) <= 0.20
+    printed = capsys.readouterr().out
+    assert "Yang, Hals & Moan, Table 1" in printed and "the paper's machine as published" in printed
+    assert all(f"OUT {label}:" in printed for label in ("max |v| [m/s]", "heave kurtosis [-]"))
 
 
 def test_wear_command_on_csv_matches_closed_form(record_csv, tmp_path):

@@ -2,18 +2,17 @@
 
 ``tests/data/wec_baseline.json`` was written by ``scripts/wec_baseline.py`` at the commit
 named in the file, on the old coupled core (``hydraulics/coupled.py``) and the old RK4 buoy
-(``dynamics/buoy.py``). The bundled seed-1 WEC (what ``wearlife demo`` runs) and
+(``dynamics/buoy.py``). The paper's WEC (what ``wearlife demo`` runs) and
 ``examples/wec_linear.toml`` must give the same Table 1 statistics, spectral peaks, sliding
 speed and life within 0.5 %; a near-zero mean or skewness within 0.5 % of the std or of 1.
 
-The bundled case has since gained the large-motion components that make it valid over its
-wave climate (issue 14: heave drag, nonlinear hydrostatics, end stops, a 10 m stroke); they
-are set back to the baseline's model (potential flow, linear restoring, no stops, seed 1's 6 m
-stroke) here, so that this test still checks the redesign of the core alone.
+The bundled climate case (``examples/wec_sphere.toml``) has since gained the large-motion
+components that make it valid over its wave climate (heave drag, nonlinear hydrostatics, end
+stops, a 10 m stroke); the demo's case (``data/wec_sphere_published.toml``) is the paper's
+machine without them, the baseline's model, so this test runs it as shipped.
 """
 
 import json
-import tomllib
 import warnings
 from importlib.resources import as_file, files
 from pathlib import Path
@@ -21,7 +20,7 @@ from pathlib import Path
 import pytest
 
 from wearlife.cases import run_case
-from wearlife.config import load_case, parse_case
+from wearlife.config import load_case
 
 ROOT = Path(__file__).resolve().parents[1]
 BASELINE = json.loads((ROOT / "tests" / "data" / "wec_baseline.json").read_text())
@@ -38,12 +37,8 @@ def _summary(case):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         if case == "wec_sphere":
-            with as_file(files("wearlife") / "data" / "wec_sphere.toml") as path:
-                data = tomllib.loads(path.read_text())
-                data.pop("end_stops")
-                data["buoy"].update(drag_coefficient=0.0, hydrostatics="linear")
-                data["pto"]["cylinder"]["stroke"] = 6.0
-                return run_case(parse_case(data, path)).summary
+            with as_file(files("wearlife") / "data" / "wec_sphere_published.toml") as path:
+                return run_case(load_case(path)).summary
         return run_case(load_case(ROOT / "examples" / "wec_linear.toml")).summary
 
 

@@ -1,4 +1,4 @@
-"""The bundled seed-1 WEC case against the issue's acceptance numbers.
+"""The published (demo) WEC case against the issue's acceptance numbers.
 
 * convergence of a shortened (300 s) bundled run in the step, the Newton tolerance and the
   valve/friction regularisation (each < 1 % on the Table 1 statistics and generator power);
@@ -23,12 +23,10 @@ from wearlife.stats import moments
 from wearlife.wec.hydraulic_pto import HydraulicPTO
 from wearlife.wec.model import simulate
 
-CASE = Path(__file__).resolve().parents[1] / "src" / "wearlife" / "data" / "wec_sphere.toml"
+CASE = (
+    Path(__file__).resolve().parents[1] / "src" / "wearlife" / "data" / "wec_sphere_published.toml"
+)
 BASE = tomllib.loads(CASE.read_text())
-# Table 1 is the case's own sea state, where its [control] changes nothing (the period rule
-# gives the tuned hold, the stroke rule does not bite: tests/test_control_per_state.py); it is
-# dropped so that these tests can switch latching off or set another hold.
-del BASE["control"]
 SEEDS = range(1000, 1010)
 
 

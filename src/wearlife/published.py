@@ -5,7 +5,8 @@ heave with hydraulic power take-off") give, for one sea state (modified Pierson-
 Hs = 1.5 m, T2 = 9 s, 200 harmonics on 0.25-2.25 rad/s, statistics over 200-1400 s of a
 1500 s record) and their PTO, the statistics of Table 1 and a seal life of 3307 h. A run is
 compared with them only when it is that case: the same sea state (any phase seed) and the same
-buoy and PTO as the bundled case (``data/wec_sphere.toml``, which states each value's source).
+buoy and PTO as the bundled published case (``data/wec_sphere_published.toml``, what
+``wearlife demo`` runs: no drag, linear hydrostatics, the 6 m stroke).
 
 Each compared quantity has an acceptance band: relative (``|value/published - 1| <= band``),
 an upper bound (the normal-force CoV is < 0.02) or a lower bound (the paper's heave is
@@ -84,7 +85,7 @@ def differences(loaded: LoadedCase) -> list[str]:
     """Fields in which a case differs from the published case (empty: it is that case)."""
     if loaded.kind != "wec":
         return ["case.kind"]
-    with as_file(files("wearlife") / "data" / "wec_sphere.toml") as path:
+    with as_file(files("wearlife") / "data" / "wec_sphere_published.toml") as path:
         ref = _sections(load_case(path).config)
     own = _sections(loaded.config)
     out = [
@@ -126,6 +127,38 @@ def difference(key: str, value: float, published: float) -> str:
     if key in ABSOLUTE or published == 0.0:
         return f"{value - published:+.3g}"
     return f"{(value - published) / abs(published):+.1%}"
+
+
+#: Why the published machine misses a band, printed under the table for each ``OUT`` row.
+OUT_REASONS: dict[str, str] = {
+    "statistics.speed.std": (
+        "the paper gives one std for v and |v| (0.3526 m/s); the std of |v| of a zero-mean "
+        "motion is smaller than that of v (sqrt(1 - 2/pi) = 0.60 of it for a Gaussian v), so "
+        "a band around the paper's figure sits above any Gaussian-like motion"
+    ),
+    "statistics.velocity.max_abs": (
+        "the largest speed of one 1200 s window is one sample of an extreme; the hold of the "
+        "latch is the only tuned input, and no hold met max|v| and the heave std together "
+        "(docs/exploration.md)"
+    ),
+    "statistics.position.kurtosis": (
+        "a fixed-hold latch on a linear buoy in a Gaussian sea gives a near-Gaussian heave "
+        "(kurtosis ~3); the paper's 4.16 needs a rule the paper does not state "
+        "(docs/exploration.md)"
+    ),
+}
+
+
+def out_reasons(rows: list[tuple[str, float, float | None]]) -> list[tuple[str, str]]:
+    """``(label, reason)`` of every row outside its band that has a known reason."""
+    return [
+        (LABELS.get(key, key), OUT_REASONS[key])
+        for key, value, ref in rows
+        if ref is not None
+        and key in BANDS
+        and key in OUT_REASONS
+        and not BANDS[key].holds(value, ref)
+    ]
 
 
 def verdict(key: str, value: float, published: float) -> str:

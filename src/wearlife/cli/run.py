@@ -23,7 +23,17 @@ from wearlife.residuals import check_residuals
 log = logging.getLogger(__name__)
 
 #: The bundled default case that ``wearlife demo`` runs.
-DEMO_CASE = "wec_sphere.toml"
+DEMO_CASE = "wec_sphere_published.toml"
+
+#: Printed after the demo's table: what the demo is, and its repeat-period warning.
+DEMO_NOTE = (
+    "This is the paper's machine as published: potential flow, linear hydrostatics, a 6 m "
+    "stroke, no end stops, one sea state. Its sea is the paper's 200 equally spaced "
+    "harmonics (d_omega 0.01 rad/s) over 1500 s, so the record repeats after 628 s (the "
+    "warning above); it is kept as published. examples/wec_sphere.toml is the climate case: "
+    "this machine plus heave drag, nonlinear hydrostatics, a 10 m stroke with end stops and "
+    "per-state control, for wearlife sweep."
+)
 
 
 def execute_case(case_file: Path, output: Path, overwrite: bool, force: bool = False) -> None:
@@ -66,6 +76,7 @@ def demo(
     ),
     overwrite: bool = options.OVERWRITE,
 ) -> None:
-    """Run the bundled case: the WEC of Yang, Hals & Moan (sphere, hydraulic PTO, seal life)."""
+    """Run the WEC of Yang, Hals & Moan as published (sphere, hydraulic PTO, seal life)."""
     with as_file(files("wearlife") / "data" / DEMO_CASE) as case_file:
         execute_case(Path(case_file), output, overwrite)
+    console.print(DEMO_NOTE, highlight=False)

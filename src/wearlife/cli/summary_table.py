@@ -2,7 +2,7 @@
 
 * The published column (Yang, Hals & Moan, Table 1) appears only when the case is that
   paper's case (:func:`wearlife.published.differences` is empty), with a verdict per band;
-  otherwise a note names what differs.
+  otherwise a note names what differs. Each ``OUT`` row is explained under the table.
 * A ``wec`` run whose heave leaves the cylinder's half-stroke gets a warning: the model has no
   end stops, so such a run is outside the PTO's range.
 """
@@ -53,6 +53,9 @@ def print_summary(console: Console, err: Console, loaded: LoadedCase, result: Ca
             )
         table.add_row(*cells)
     console.print(table)
+    if with_reference:
+        for label, reason in published.out_reasons(rows):
+            console.print(f"OUT {escape(label)}: {escape(reason)}", highlight=False)
     if has_reference and differs:
         shown = ", ".join(differs[:4]) + (" ..." if len(differs) > 4 else "")
         console.print(
