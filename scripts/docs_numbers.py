@@ -11,7 +11,7 @@ unknown, and when a fresh run of the ``runs`` group (and, under the ``slow`` mar
 group) differs from numbers.json by more than 1 %. After a change of a model or a default, run
 this script and commit the rewritten docs with ``docs/numbers.json``.
 
-Groups: ``runs`` (the bundled cases run once each), ``seeds`` (the bundled WEC case over ten
+Groups: ``runs`` (the bundled cases run once each), ``seeds`` (the published WEC case over ten
 random-phase seeds: Yang, Hals & Moan Table 1 statistics), ``long_term`` (the bundled
 long-term examples: sweeps and the probabilistic life), ``control`` (docs/control.md:
 ``scripts/control_per_state.py``, about 40 s).
@@ -94,7 +94,10 @@ def group_runs() -> dict[str, dict[str, Any]]:
     import wearlife
 
     out: dict[str, dict[str, Any]] = {}
-    for prefix, name in (("demo", "wec_sphere.toml"), ("x2", "wec_sphere_energy_x2.toml")):
+    for prefix, name in (
+        ("demo", "wec_sphere_published.toml"),
+        ("x2", "wec_sphere_energy_x2.toml"),
+    ):
         summary = wearlife.run(EXAMPLES / name).summary
         for path, (stem, fmt) in RUN_KEYS.items():
             out[f"{prefix}.{stem}"] = _entry(_get(summary, path), fmt)
@@ -110,13 +113,13 @@ def group_runs() -> dict[str, dict[str, Any]]:
 
 
 def group_seeds(seeds: int = 10) -> dict[str, dict[str, Any]]:
-    """The bundled WEC case over ``seeds`` phase seeds 1000.. : mean, min and max."""
+    """The published WEC case (the demo's) over ``seeds`` phase seeds 1000.. : mean, min and max."""
     import tomllib
 
     import wearlife
     from wearlife.config import parse_case
 
-    path = EXAMPLES / "wec_sphere.toml"
+    path = EXAMPLES / "wec_sphere_published.toml"
     data = tomllib.loads(path.read_text(encoding="utf-8"))
     rows = []
     for k in range(seeds):

@@ -79,7 +79,7 @@ def test_published_case_is_recognised():
     bundled = load_case(EXAMPLES / "wec_sphere_published.toml")
     assert published.differences(bundled) == []
     climate = published.differences(load_case(EXAMPLES / "wec_sphere.toml"))
-    assert {"buoy.drag_coefficient", "buoy.hydrostatics", "pto.cylinder.stroke"} <= set(climate)
+    assert {"buoy.drag_coefficient", "buoy.hydrostatics", "pto.cylinder"} <= set(climate)
     other = load_case(EXAMPLES / "wec_sphere_energy_x2.toml")
     assert "sea_state.Hs" in published.differences(other)
     assert published.differences(load_case(EXAMPLES / "wec_linear.toml")) == ["case.kind"]

@@ -17,20 +17,23 @@ from rich.markup import escape
 from rich.table import Table
 
 from wearlife.cli import options
-from wearlife.cli.app import app, console
+from wearlife.cli.app import app, console, err_console
 from wearlife.cli.reliability_tables import print_reliability
 from wearlife.config import LoadedCase, load_case
 from wearlife.config.guards import check_cost
+from wearlife.config.long_term import LongTermSection
 from wearlife.constants import SECONDS_PER_HOUR
 from wearlife.errors import InputError, check_positive
 from wearlife.outdir import OutputFolder, claim_output
 from wearlife.plots import reliability as plots
+from wearlife.reliability.infeasible import InfeasibleStates, declare_infeasible
 from wearlife.reliability.long_term import LongTermLife, long_term_life
 from wearlife.reliability.operating_window import (
     END_STOP_CONTACTS,
     MODES,
     OperatingWindow,
     operating_window,
+    survival_result,
     with_survival_motion,
 )
 from wearlife.reliability.probabilistic import INPUTS
@@ -136,6 +139,40 @@ def _print_window(window: OperatingWindow) -> None:
             f"{window.wear_share[mode]:.1%}",
         )
     console.print(table)
+
+
+def _declared(
+    results: list, long_term: LongTermSection, wear_coefficient: float
+) -> InfeasibleStates:
+    """The infeasible operating states under the case's declared policy."""
+    return declare_infeasible(
+        results,
+        policy=long_term.infeasible_policy,
+        seal_pressure_rating=long_term.seal_pressure_rating,
+        survival=survival_result(long_term, wear_coefficient),
+    )
+
+
+def _warn_infeasible(declared: dict, period_kind: str) -> None:
+    """One warning naming the infeasible operating states, their time and wear shares."""
+    if not declared["count"]:
+        return
+    states = ", ".join(
+        f"Hs {s['hs']:g} m {period_kind} {s['period']:g} s ({'+'.join(s['reasons'])})"
+        for s in declared["states"]
+    )
+    action = (
+        "counted as simulated"
+        if declared["policy"] == "operate"
+        else "moved to survival (their wear left out)"
+    )
+    err_console.print(
+        f"[yellow]warning:[/yellow] {declared['count']} operating states are infeasible "
+        f"(probability {declared['probability']:.3g}, {declared['wear_share_operated']:.1%} of "
+        f"the wear when operated), {action} by long_term.infeasible_policy = "
+        f"{declared['policy']!r}: {escape(states)}",
+        highlight=False,
+    )
 
 
 def _check_same_diagram(path: Path, diagram: ScatterDiagram) -> None:
@@ -272,13 +309,17 @@ def _finish_sweep(
     lt_cfg = cfg.long_term
     output = folder.path
     computed = swept.computed
+    operated = with_survival_motion(diagram, swept.results, lt_cfg, cfg.wear.wear_coefficient)
+    infeasible = _declared(operated, lt_cfg, cfg.wear.wear_coefficient)
     lt = long_term_life(
         diagram,
-        with_survival_motion(diagram, swept.results, lt_cfg, cfg.wear.wear_coefficient),
+        infeasible.results,
         allowed_wear=cfg.wear.allowed_wear,
         running_in_time=cfg.wear.running_in_hours * SECONDS_PER_HOUR,
     )
-    window = operating_window(lt, lt_cfg)
+    moved = infeasible.indices if infeasible.policy == "survival" else []
+    window = operating_window(lt, lt_cfg, moved)
+    declared = infeasible.summary(diagram, operated)
     summary = {
         "case": _case_meta(loaded),
         "scatter": {
@@ -307,7 +348,11 @@ def _finish_sweep(
             "state_time_s_mean": float(sum(swept.state_seconds) / diagram.size),
             "state_time_s_max": float(max(swept.state_seconds)),
         },
-        "long_term": {**lt.summary(lt_cfg.top_contributors), **window.summary(diagram)},
+        "long_term": {
+            **lt.summary(lt_cfg.top_contributors),
+            **window.summary(diagram),
+            "infeasible_states": declared,
+        },
     }
     result = CaseResult(
         summary=summary,
@@ -320,6 +365,7 @@ def _finish_sweep(
     folder.write(result)
     _print_top(lt, min(lt_cfg.top_contributors, 10))
     _print_window(window)
+    _warn_infeasible(declared, diagram.period_kind)
     console.print(
         f"[green]{computed} states computed, {diagram.size - computed} resumed, "
         f"{swept.records_computed} of {swept.records} further records computed; "
@@ -374,6 +420,7 @@ def _reliability(
 ) -> None:
     cfg = loaded.config
     results = with_survival_motion(diagram, results, cfg.long_term, cfg.wear.wear_coefficient)
+    results = list(_declared(results, cfg.long_term, cfg.wear.wear_coefficient).results)
     study = reliability_study(cfg, diagram, results, loaded.resolve)
     res, info = study.result, study.aggregates
     nominal = np.array([[getattr(spec, n).nominal for n in INPUTS]])

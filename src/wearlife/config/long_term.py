@@ -54,6 +54,17 @@ class LongTermSection(Model):
     survival_contact_pressure: PositiveFloat | None = Field(
         None, description='mean contact pressure of the seal in survival ("sliding") [Pa]'
     )
+    infeasible_policy: Literal["operate", "survival"] = Field(
+        "operate",
+        description="an operating state whose control cannot meet its limits or whose sealed "
+        'pressure exceeds seal_pressure_rating: "operate" (counted as simulated, listed and '
+        'warned) or "survival" (moved to survival_motion) [-]',
+    )
+    seal_pressure_rating: PositiveFloat | None = Field(
+        None,
+        description="pressure rating of the seal, checked against every operating state's mean "
+        "sealed pressure [Pa]",
+    )
     seed: int = Field(
         12345, ge=0, description="base seed; each state's seed derives from it and its index [-]"
     )

@@ -173,10 +173,17 @@ def _shares(modes: np.ndarray, weights: np.ndarray) -> dict[str, float]:
     return {m: float(np.sum(weights[modes == m]) / total) if total > 0 else 0.0 for m in MODES}
 
 
-def operating_window(lt: LongTermLife, long_term: LongTermSection) -> OperatingWindow:
-    """The operating window of a long-term life (module docstring)."""
+def operating_window(
+    lt: LongTermLife, long_term: LongTermSection, moved: Sequence[int] = ()
+) -> OperatingWindow:
+    """The operating window of a long-term life (module docstring).
+
+    ``moved``: indices of operating states moved to survival by the infeasible-state policy
+    (:mod:`wearlife.reliability.infeasible`).
+    """
     d = lt.diagram
     modes = np.array([state_mode(hs, long_term.cut_in_hs, long_term.survival_hs) for hs in d.hs])
+    modes[list(moved)] = "survival"
     q = d.probability
     probability = _shares(modes, q)
     return OperatingWindow(
