@@ -132,9 +132,8 @@ def difference(key: str, value: float, published: float) -> str:
 #: Why the published machine misses a band, printed under the table for each ``OUT`` row.
 OUT_REASONS: dict[str, str] = {
     "statistics.speed.std": (
-        "the paper gives one std for v and |v| (0.3526 m/s); the std of |v| of a zero-mean "
-        "motion is smaller than that of v (sqrt(1 - 2/pi) = 0.60 of it for a Gaussian v), so "
-        "a band around the paper's figure sits above any Gaussian-like motion"
+        "one 1200 s record; Table 1's velocity std read as that of |v| (docs/validation.md), "
+        "the ten-seed mean of the published machine is inside the band"
     ),
     "statistics.velocity.max_abs": (
         "the largest speed of one 1200 s window is one sample of an extreme; the hold of the "
