@@ -178,6 +178,19 @@ def group_long_term(workers: int = 2) -> dict[str, dict[str, Any]]:
         for mode in ("operating", "survival"):
             out[f"lt.energy_share.{mode}"] = _entry(100 * lt["energy_share"][mode], ".1f")
         out["lt.end_stop_states"] = _entry(lt["end_stop_states"]["engaged"], "d")
+        infeasible = lt["infeasible_states"]
+        out["lt.infeasible.count"] = _entry(infeasible["count"], "d")
+        out["lt.infeasible.probability"] = _entry(infeasible["probability"], ".3f")
+        share = infeasible["wear_share_operated"]
+        out["lt.infeasible.wear_share"] = _entry(100 * share, ".1f")
+        # moved to a locked survival their wear leaves the sum: T / (1 - share) exactly
+        out["lt.infeasible.life_survival_h"] = _entry(lt["life"]["hours"] / (1.0 - share), ".0f")
+        control = [s for s in infeasible["states"] if "control" in s["reasons"]]
+        rated = [s for s in infeasible["states"] if "seal_rating" in s["reasons"]]
+        out["lt.infeasible.control"] = _entry(len(control), "d")
+        out["lt.infeasible.rating"] = _entry(len(rated), "d")
+        sealed = [s["mean_sealed_pressure"] / 1e6 for s in infeasible["states"]] or [0.0]
+        out["lt.infeasible.sealed_max_mpa"] = _entry(max(sealed), ".3g")
         out["lt.wear_rate_jump_2m"] = _entry(_jump_ratio(states, 2.0), ".2f")
         for i, row in enumerate(lt["top_contributors"][:3], start=1):
             out[f"lt.top{i}.hs"] = _entry(row["hs"], ".3g")
