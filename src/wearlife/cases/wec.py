@@ -26,6 +26,7 @@ from wearlife.config.wec import KIND, WecCase, pto_from_config, swept_sea_state
 from wearlife.config.wec_linear import SeaStateSection
 from wearlife.constants import RHO_SEAWATER
 from wearlife.control.wec_settings import StateControl, state_controls
+from wearlife.dynamics.end_stops import EndStops
 from wearlife.errors import SimulationError
 from wearlife.hydraulics.latching import Latching
 from wearlife.hydraulics.pto import PTO
@@ -35,6 +36,7 @@ from wearlife.hydro.state_space import RadiationStateSpace
 from wearlife.plots import pto as plots_pto
 from wearlife.plots import wec as plots_wec
 from wearlife.progress import task as progress_task
+from wearlife.reliability.extremes import peak_extras
 from wearlife.reliability.long_term import StateResult, state_failure
 from wearlife.results import HEAVE_LONG_NAMES, CaseResult, annotate
 from wearlife.stats import moments
@@ -275,7 +277,9 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecCase) -> StateResult:
     the state's ``[control]`` settings in the extras (``control.*``). With ``[end_stops]`` the
     extras also hold the end-stop contacts of the whole record
     (:func:`wearlife.wec.large_motion.end_stop_contacts`: count, largest peak force and
-    impact speed, energy dissipated in the stops), as ``wearlife run``'s ``end_stops``.
+    impact speed, energy dissipated in the stops), as ``wearlife run``'s ``end_stops``, and the
+    Weibull tails of the heave's peaks with the stops' levels (``extremes.*``,
+    :mod:`wearlife.reliability.extremes`).
     """
     sea_cfg = sea_state_for(cfg, sea_state, seed)
     try:
@@ -283,6 +287,7 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecCase) -> StateResult:
     except SimulationError as exc:
         raise state_failure(sea_state, seed, exc) from exc
     sim = wec.sim
+    stops = end_stops_of(cfg.end_stops, 0.5 * cfg.pto.cylinder.stroke)
     wear = analyse_wear(cfg, sea_cfg, sim)
     result = wear.state_result(mean_sealed_pressure=mean_sealed_pressure(cfg, sea_cfg, sim))
     extras = {
@@ -296,9 +301,25 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecCase) -> StateResult:
         ),
         "fallback_steps": float(sim.fallback_steps),
         **({} if wec.model.control is None else wec.model.control.extras()),
-        **end_stop_contacts(sim, end_stops_of(cfg.end_stops, 0.5 * cfg.pto.cylinder.stroke)),
+        **end_stop_contacts(sim, stops),
+        **({} if stops is None else _peak_extras(sim, sea_cfg, stops)),
     }
     return replace(result, extras=extras)
+
+
+def _peak_extras(sim: WecResult, sea_cfg: SeaStateSection, stops: EndStops) -> dict[str, float]:
+    """Peak tails of the heave over the statistics window and the stops' engagement levels.
+
+    :func:`wearlife.reliability.extremes.peak_extras`: the extremes of the state over its real
+    duration (``[long_term] state_duration``) follow from them after the sweep.
+    """
+    window = _window(sea_cfg, sim.time)
+    sel = select_window(sim.time, window)
+    return {
+        **peak_extras(sim.position[sel], window[1] - window[0]),
+        "extremes.stop_lower": stops.lower,
+        "extremes.stop_upper": stops.upper,
+    }
 
 
 def run(loaded: LoadedCase) -> CaseResult:

@@ -26,6 +26,7 @@ from wearlife.constants import SECONDS_PER_HOUR
 from wearlife.errors import InputError, check_positive
 from wearlife.outdir import OutputFolder, claim_output
 from wearlife.plots import reliability as plots
+from wearlife.reliability.extremes import climate_extremes
 from wearlife.reliability.infeasible import InfeasibleStates, declare_infeasible
 from wearlife.reliability.long_term import LongTermLife, long_term_life
 from wearlife.reliability.operating_window import (
@@ -151,6 +152,25 @@ def _declared(
         seal_pressure_rating=long_term.seal_pressure_rating,
         survival=survival_result(long_term, wear_coefficient),
     )
+
+
+def _print_extremes(extremes: dict | None, period_kind: str) -> None:
+    """One line: expected end-stop contacts per year and the state that carries the most."""
+    if extremes is None:
+        return
+    hours = extremes["state_duration"] / SECONDS_PER_HOUR
+    line = (
+        f"end stops over {hours:g} h states (peak statistics of the records): "
+        f"{extremes['contacts_per_year']:.3g} contacts per year expected, in "
+        f"{extremes['states_with_contacts']} states with at least 0.5 per state"
+    )
+    if extremes["top_states"] and extremes["contacts_per_year"] > 0:
+        s = extremes["top_states"][0]
+        line += (
+            f"; most from Hs {s['hs']:g} m {period_kind} {s['period']:g} s "
+            f"({s['contacts_per_state']:.3g} per state, {s['share']:.0%})"
+        )
+    console.print(escape(line), highlight=False)
 
 
 def _warn_infeasible(declared: dict, period_kind: str) -> None:
@@ -320,6 +340,9 @@ def _finish_sweep(
     moved = infeasible.indices if infeasible.policy == "survival" else []
     window = operating_window(lt, lt_cfg, moved)
     declared = infeasible.summary(diagram, operated)
+    extremes = climate_extremes(
+        diagram, list(lt.results), lt_cfg.state_duration, lt_cfg.top_contributors
+    )
     summary = {
         "case": _case_meta(loaded),
         "scatter": {
@@ -352,6 +375,7 @@ def _finish_sweep(
             **lt.summary(lt_cfg.top_contributors),
             **window.summary(diagram),
             "infeasible_states": declared,
+            "extremes": extremes,
         },
     }
     result = CaseResult(
@@ -366,6 +390,7 @@ def _finish_sweep(
     _print_top(lt, min(lt_cfg.top_contributors, 10))
     _print_window(window)
     _warn_infeasible(declared, diagram.period_kind)
+    _print_extremes(extremes, diagram.period_kind)
     console.print(
         f"[green]{computed} states computed, {diagram.size - computed} resumed, "
         f"{swept.records_computed} of {swept.records} further records computed; "

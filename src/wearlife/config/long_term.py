@@ -65,6 +65,11 @@ class LongTermSection(Model):
         description="pressure rating of the seal, checked against every operating state's mean "
         "sealed pressure [Pa]",
     )
+    state_duration: PositiveFloat = Field(
+        10800.0,
+        description="duration of a sea state, over which its extremes (end-stop contacts, "
+        "largest heave) are estimated from the peaks of its records [s]",
+    )
     seed: int = Field(
         12345, ge=0, description="base seed; each state's seed derives from it and its index [-]"
     )

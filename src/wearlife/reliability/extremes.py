@@ -1,0 +1,208 @@
+"""Extremes of a sea state over its real duration, from the peaks of a shorter record.
+
+A record of a stationary sea state, of length :math:`T_{rec}`, gives the peaks of the motion
+about its mean :math:`m`: the largest excursion :math:`y` of each half cycle above
+(``upper``) and below (``lower``) the mean. Each side's peaks are taken as Weibull,
+
+.. math:: P(Y > y) = \\exp[-(y/\\lambda)^k],
+
+fitted to the upper half of the peaks (the tail that matters), by least squares of
+:math:`\\ln(-\\ln \\hat P) = k \\ln y - k \\ln \\lambda` with the plotting positions
+:math:`\\hat P_i = (n - i + 0.5)/n` of the sorted peaks. A narrow-band Gaussian motion has
+Rayleigh peaks, :math:`k = 2` and :math:`\\lambda = \\sqrt 2\\,\\sigma` (Ochi, "Ocean Waves: the
+stochastic approach", ch. 3); latching, end stops and nonlinear restoring move :math:`k`.
+
+With :math:`\\nu = n / T_{rec}` peaks per second, a state lasting :math:`D` (3 h by default)
+has :math:`N = \\nu D` peaks on each side, so
+
+* the expected number of peaks beyond a level :math:`a` (an end stop at :math:`m + a`) is
+  :math:`\\nu D \\exp[-(a/\\lambda)^k]`;
+* the most probable largest peak is :math:`y_{mp} = \\lambda (\\ln N)^{1/k}` (the mode of the
+  largest of :math:`N` independent Weibull peaks, for large :math:`N`).
+
+Over a climate of states of probability :math:`q_i`, each lasting :math:`D`, the expected
+contacts per year are :math:`\\sum_i q_i\\,n_i\\,(1\\,\\mathrm{yr}/D)` with :math:`n_i` the
+expected contacts of state :math:`i` in :math:`D`. The tail is fitted to the free motion's
+peaks; where the stops engage they cap the motion, so the largest excursion is that of the
+motion without stops (a bound of the stroke the stops must absorb), and the contacts are
+those of the peaks that reach a stop.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from wearlife.constants import SECONDS_PER_YEAR
+from wearlife.errors import InputError, check_positive
+from wearlife.reliability.long_term import StateResult
+from wearlife.waves.scatter import ScatterDiagram
+
+
+@dataclass(frozen=True, kw_only=True)
+class PeakTail:
+    """Weibull tail of one side's peaks: ``rate`` [1/s], ``scale`` lambda [m], ``shape`` k."""
+
+    rate: float
+    scale: float
+    shape: float
+
+    def exceedances(self, level: float, duration: float) -> float:
+        """Expected number of peaks beyond ``level`` [m from the mean] in ``duration`` [s]."""
+        if level <= 0.0:
+            return self.rate * duration
+        return self.rate * duration * float(np.exp(-((level / self.scale) ** self.shape)))
+
+    def most_probable_largest(self, duration: float) -> float:
+        """:math:`\\lambda (\\ln \\nu D)^{1/k}` [m from the mean]; 0 for fewer than e peaks."""
+        n = self.rate * duration
+        return self.scale * float(np.log(n)) ** (1.0 / self.shape) if n > np.e else 0.0
+
+
+def half_cycle_peaks(x: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
+    """Largest excursion above and below the mean of each complete half cycle of ``x``.
+
+    Returns ``(upper, lower, mean)``: the peaks of :math:`x - m` of each excursion above the
+    mean and of :math:`m - x` of each one below it, both > 0 [unit of x]; the partial
+    excursions at the ends of the record are left out.
+    """
+    x = np.asarray(x, dtype=float)
+    m = float(np.mean(x))
+    s = x - m
+    above = s > 0.0
+    cuts = np.flatnonzero(above[1:] != above[:-1]) + 1
+    segments = np.split(s, cuts)[1:-1]
+    upper = np.array([seg.max() for seg in segments if seg[0] > 0.0])
+    lower = np.array([-seg.min() for seg in segments if seg[0] <= 0.0])
+    return upper, lower, m
+
+
+def fit_tail(peaks: np.ndarray, record_length: float) -> PeakTail:
+    """Weibull tail fitted to the upper half of ``peaks`` of a record (module docstring).
+
+    Raises
+    ------
+    InputError
+        With fewer than 10 peaks (no tail to fit).
+    """
+    t = check_positive("record_length", record_length, "s")
+    y = np.sort(np.asarray(peaks, dtype=float))
+    n = y.size
+    if n < 10:
+        raise InputError("peaks", n, "need at least 10 half-cycle peaks to fit their tail")
+    p = (n - np.arange(n) + 0.5) / n
+    tail = slice(n // 2, n)
+    yy, pp = y[tail], np.minimum(p[tail], 1.0 - 1e-12)
+    keep = yy > 0.0
+    shape, intercept = np.polyfit(np.log(yy[keep]), np.log(-np.log(pp[keep])), 1)
+    return PeakTail(rate=n / t, scale=float(np.exp(-intercept / shape)), shape=float(shape))
+
+
+def peak_extras(x: np.ndarray, record_length: float) -> dict[str, float]:
+    """``extremes.*`` floats of a state's record: the mean and both sides' tails."""
+    upper, lower, m = half_cycle_peaks(x)
+    out = {"extremes.mean": m}
+    for side, peaks in (("upper", upper), ("lower", lower)):
+        tail = fit_tail(peaks, record_length)
+        out[f"extremes.{side}_rate"] = tail.rate
+        out[f"extremes.{side}_scale"] = tail.scale
+        out[f"extremes.{side}_shape"] = tail.shape
+    return out
+
+
+def tails_of(extras: dict[str, float]) -> tuple[float, PeakTail, PeakTail] | None:
+    """``(mean, upper, lower)`` from :func:`peak_extras` floats; None when absent."""
+    if "extremes.mean" not in extras:
+        return None
+    upper, lower = (
+        PeakTail(
+            rate=extras[f"extremes.{side}_rate"],
+            scale=extras[f"extremes.{side}_scale"],
+            shape=extras[f"extremes.{side}_shape"],
+        )
+        for side in ("upper", "lower")
+    )
+    return extras["extremes.mean"], upper, lower
+
+
+def state_extremes(
+    extras: dict[str, float], *, lower: float, upper: float, duration: float
+) -> dict[str, float] | None:
+    """Expected contacts beyond ``lower``/``upper`` [m] and most probable largest excursions.
+
+    ``contacts``: expected peaks beyond either stop in ``duration`` [s];
+    ``largest_upper`` / ``largest_lower``: most probable largest position above / below
+    [m, positions, lower < 0 < upper]; None when the state has no peak tails.
+    """
+    tails = tails_of(extras)
+    if tails is None:
+        return None
+    m, up, low = tails
+    return {
+        "contacts": up.exceedances(upper - m, duration) + low.exceedances(m - lower, duration),
+        "largest_upper": m + up.most_probable_largest(duration),
+        "largest_lower": m - low.most_probable_largest(duration),
+    }
+
+
+def climate_extremes(
+    diagram: ScatterDiagram, results: list[StateResult], duration: float, top: int = 10
+) -> dict | None:
+    """``long_term.extremes`` of ``summary.json``: contacts per year and the states behind them.
+
+    None when no state reports peak tails (a model without them, or a case without stops).
+    """
+    d = check_positive("long_term.state_duration", duration, "s")
+    per_state = [
+        state_extremes(
+            r.extras,
+            lower=r.extras.get("extremes.stop_lower", -np.inf),
+            upper=r.extras.get("extremes.stop_upper", np.inf),
+            duration=d,
+        )
+        if r.operating
+        else None
+        for r in results
+    ]
+    reporting = [i for i, e in enumerate(per_state) if e is not None]
+    if not reporting:
+        return None
+    q = diagram.probability
+    yearly = {i: float(q[i] * per_state[i]["contacts"] * SECONDS_PER_YEAR / d) for i in reporting}
+    total = sum(yearly.values())
+    order = sorted(reporting, key=lambda i: -yearly[i])[:top]
+    return {
+        "state_duration": d,
+        "reporting": len(reporting),
+        "contacts_per_year": total,
+        "states_with_contacts": sum(per_state[i]["contacts"] >= 0.5 for i in reporting),
+        "largest_heave": max(
+            max(per_state[i]["largest_upper"], -per_state[i]["largest_lower"]) for i in reporting
+        ),
+        "top_states": [
+            {
+                "index": i,
+                "hs": float(diagram.hs[i]),
+                "period": float(diagram.period[i]),
+                "probability": float(q[i]),
+                "contacts_per_state": per_state[i]["contacts"],
+                "contacts_per_year": yearly[i],
+                "share": yearly[i] / total if total > 0 else 0.0,
+                "largest_upper": per_state[i]["largest_upper"],
+                "largest_lower": per_state[i]["largest_lower"],
+            }
+            for i in order
+        ],
+    }
+
+
+__all__ = [
+    "PeakTail",
+    "climate_extremes",
+    "fit_tail",
+    "half_cycle_peaks",
+    "peak_extras",
+    "state_extremes",
+    "tails_of",
+]
