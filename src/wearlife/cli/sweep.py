@@ -353,6 +353,7 @@ def _finish_sweep(
             "cut_in_hs": lt_cfg.cut_in_hs,
             "survival_hs": lt_cfg.survival_hs,
             "survival_motion": lt_cfg.survival_motion,
+            "water_depth": lt_cfg.water_depth,
         },
         "sweep": {
             "seed": lt_cfg.seed,

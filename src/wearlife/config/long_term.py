@@ -65,6 +65,11 @@ class LongTermSection(Model):
         description="pressure rating of the seal, checked against every operating state's mean "
         "sealed pressure [Pa]",
     )
+    water_depth: PositiveFloat | None = Field(
+        None,
+        description="water depth of the site, for the finite-depth energy flux of each state "
+        "[m]; none: deep water",
+    )
     state_duration: PositiveFloat = Field(
         10800.0,
         description="duration of a sea state, over which its extremes (end-stop contacts, "

@@ -9,13 +9,15 @@ Each sea state :math:`i` of a scatter diagram (probability :math:`q_i`) is in on
   contact pressure :math:`p_s`, with Archard's damage intensity :math:`\\dot h_s = K p_s v_s`
   (Yang, Hals & Moan, eq. 21).
 
-The deep-water wave energy flux of a state is
+The wave energy flux of a state in deep water (the default) is
 :math:`J_i = \\rho g^2 H_s^2 T_e / (64\\pi)` (DNV-RP-C205 sec. 3.5; IEC TS 62600-101), with
 the energy period :math:`T_e = T_{-10}` obtained from the diagram's period with the
 Pierson-Moskowitz ratios of :mod:`wearlife.waves.periods` (:math:`T_e = 0.8572\\,T_p =
 1.1106\\,T_1 = 1.2066\\,T_z`). The share of the climate's energy in mode :math:`m` is
 :math:`\\sum_{i \\in m} q_i H_{s,i}^2 T_{e,i} / \\sum_i q_i H_{s,i}^2 T_{e,i}`; the constants
-cancel.
+cancel. With ``[long_term] water_depth`` :math:`h` the flux is
+:math:`\\rho g \\int S(\\omega)\\,c_g(\\omega, h)\\,d\\omega` of each state's Pierson-Moskowitz
+spectrum, with the finite-depth group velocity (:mod:`wearlife.waves.dispersion`).
 
 The life is reported in calendar hours :math:`T` (:mod:`wearlife.reliability.long_term`) and
 in operating hours :math:`T\\,P_{op}`, the hours the machine works before the seal reaches its
@@ -30,8 +32,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from wearlife.config.long_term import LongTermSection
+from wearlife.constants import RHO_SEAWATER, G
 from wearlife.reliability.long_term import LongTermLife, StateResult
-from wearlife.waves.periods import convert_period
+from wearlife.waves.dispersion import energy_flux
+from wearlife.waves.periods import convert_period, pierson_moskowitz
 from wearlife.waves.scatter import ScatterDiagram
 from wearlife.wear.archard import wear_rate
 
@@ -59,6 +63,29 @@ def state_mode(hs: float, cut_in_hs: float = 0.0, survival_hs: float | None = No
 def energy_period(diagram: ScatterDiagram) -> np.ndarray:
     """Energy period :math:`T_e` [s] of every state (PM ratios from the diagram's kind)."""
     return np.asarray(convert_period(diagram.period, diagram.period_kind, "Te"), dtype=float)
+
+
+#: Frequency grid of the finite-depth energy flux [rad/s]: PM spectra of periods 2-30 s hold
+#: all but < 1e-6 of their m_{-1} on it.
+FLUX_OMEGA = np.linspace(0.02, 8.0, 4000)
+
+
+def state_energy_flux(diagram: ScatterDiagram, depth: float | None = None) -> np.ndarray:
+    """Energy flux :math:`J_i` [W/m] of every state of ``diagram`` in water of ``depth`` [m].
+
+    Deep water (None): the closed form :math:`\\rho g^2 H_s^2 T_e/(64\\pi)`; finite depth:
+    :math:`\\rho g \\int S(\\omega) c_g(\\omega, h) d\\omega` of the state's Pierson-Moskowitz
+    spectrum (:func:`wearlife.waves.dispersion.energy_flux`).
+    """
+    if depth is None:
+        return RHO_SEAWATER * G**2 * diagram.hs**2 * energy_period(diagram) / (64.0 * np.pi)
+    tp = np.asarray(convert_period(diagram.period, diagram.period_kind, "Tp"), dtype=float)
+    return np.array(
+        [
+            energy_flux(FLUX_OMEGA, pierson_moskowitz(FLUX_OMEGA, hs, t), depth)
+            for hs, t in zip(diagram.hs, tp, strict=True)
+        ]
+    )
 
 
 def survival_result(long_term: LongTermSection, wear_coefficient: float) -> StateResult | None:
@@ -192,7 +219,7 @@ def operating_window(
         survival_motion=long_term.survival_motion,
         modes=tuple(str(m) for m in modes),
         probability=probability,
-        energy_share=_shares(modes, q * d.hs**2 * energy_period(d)),
+        energy_share=_shares(modes, q * state_energy_flux(d, long_term.water_depth)),
         wear_share=_shares(modes, lt.contribution),
         life_calendar_hours=lt.life.hours,
         life_operating_hours=lt.life.hours * probability["operating"],
@@ -202,11 +229,13 @@ def operating_window(
 
 __all__ = [
     "END_STOP_CONTACTS",
+    "FLUX_OMEGA",
     "MODES",
     "OperatingWindow",
     "end_stops_engaged",
     "energy_period",
     "operating_window",
+    "state_energy_flux",
     "state_mode",
     "survival_result",
     "with_survival_motion",
