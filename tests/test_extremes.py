@@ -25,6 +25,7 @@ from wearlife.reliability.extremes import (
     climate_extremes,
     fit_tail,
     half_cycle_peaks,
+    peak_extras,
     state_extremes,
 )
 from wearlife.reliability.long_term import NOT_OPERATING, StateResult
@@ -74,9 +75,11 @@ def test_short_record_tail_predicts_the_exceedances_of_a_long_gaussian_record():
     assert np.max(upper) == pytest.approx(tail.most_probable_largest(t[-1]), rel=0.15)
 
 
-def test_too_few_peaks_is_an_input_error():
+def test_too_few_peaks_is_an_input_error_and_a_short_record_has_no_tails():
     with pytest.raises(InputError, match="peaks"):
         fit_tail(np.ones(5), 10.0)
+    t = np.arange(0.0, 30.0, 0.1)
+    assert peak_extras(np.sin(t), 30.0) == {}  # 4-5 half cycles a side
 
 
 def test_contacts_per_year_are_the_probability_weighted_sum():

@@ -315,11 +315,10 @@ def _peak_extras(sim: WecResult, sea_cfg: SeaStateSection, stops: EndStops) -> d
     """
     window = _window(sea_cfg, sim.time)
     sel = select_window(sim.time, window)
-    return {
-        **peak_extras(sim.position[sel], window[1] - window[0]),
-        "extremes.stop_lower": stops.lower,
-        "extremes.stop_upper": stops.upper,
-    }
+    tails = peak_extras(sim.position[sel], window[1] - window[0])
+    if not tails:
+        return {}
+    return {**tails, "extremes.stop_lower": stops.lower, "extremes.stop_upper": stops.upper}
 
 
 def run(loaded: LoadedCase) -> CaseResult:

@@ -39,6 +39,9 @@ from wearlife.errors import InputError, check_positive
 from wearlife.reliability.long_term import StateResult
 from wearlife.waves.scatter import ScatterDiagram
 
+#: Fewest peaks of one side whose tail is fitted.
+MIN_PEAKS = 10
+
 
 @dataclass(frozen=True, kw_only=True)
 class PeakTail:
@@ -84,13 +87,15 @@ def fit_tail(peaks: np.ndarray, record_length: float) -> PeakTail:
     Raises
     ------
     InputError
-        With fewer than 10 peaks (no tail to fit).
+        With fewer than :data:`MIN_PEAKS` peaks (no tail to fit).
     """
     t = check_positive("record_length", record_length, "s")
     y = np.sort(np.asarray(peaks, dtype=float))
     n = y.size
-    if n < 10:
-        raise InputError("peaks", n, "need at least 10 half-cycle peaks to fit their tail")
+    if n < MIN_PEAKS:
+        raise InputError(
+            "peaks", n, f"need at least {MIN_PEAKS} half-cycle peaks to fit their tail"
+        )
     p = (n - np.arange(n) + 0.5) / n
     tail = slice(n // 2, n)
     yy, pp = y[tail], np.minimum(p[tail], 1.0 - 1e-12)
@@ -100,8 +105,13 @@ def fit_tail(peaks: np.ndarray, record_length: float) -> PeakTail:
 
 
 def peak_extras(x: np.ndarray, record_length: float) -> dict[str, float]:
-    """``extremes.*`` floats of a state's record: the mean and both sides' tails."""
+    """``extremes.*`` floats of a state's record: the mean and both sides' tails.
+
+    Empty when a side has fewer than :data:`MIN_PEAKS` peaks (a record too short for a tail).
+    """
     upper, lower, m = half_cycle_peaks(x)
+    if min(upper.size, lower.size) < MIN_PEAKS:
+        return {}
     out = {"extremes.mean": m}
     for side, peaks in (("upper", upper), ("lower", lower)):
         tail = fit_tail(peaks, record_length)
