@@ -47,7 +47,7 @@ def test_group_velocity_at_100_m_and_16_s():
     assert ratio == pytest.approx(
         float(omega / k) * (1 + 2 * kh / np.sinh(2 * kh)) / (G / omega), rel=1e-12
     )
-    assert 1.10 < ratio < 1.16  # the deep-water c_g is some 13 % too low there
+    assert 1.14 < ratio < 1.16  # the deep-water c_g is 15 % too low there
 
 
 def test_energy_flux_closed_forms():
