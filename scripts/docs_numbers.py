@@ -11,7 +11,7 @@ unknown, and when a fresh run of the ``runs`` group (and, under the ``slow`` mar
 group) differs from numbers.json by more than 1 %. After a change of a model or a default, run
 this script and commit the rewritten docs with ``docs/numbers.json``.
 
-Groups: ``runs`` (the bundled cases run once each), ``seeds`` (the bundled WEC case over ten
+Groups: ``runs`` (the bundled cases run once each), ``seeds`` (the published WEC case over ten
 random-phase seeds: Yang, Hals & Moan Table 1 statistics), ``long_term`` (the bundled
 long-term examples: sweeps and the probabilistic life), ``control`` (docs/control.md:
 ``scripts/control_per_state.py``, about 40 s).
@@ -94,7 +94,10 @@ def group_runs() -> dict[str, dict[str, Any]]:
     import wearlife
 
     out: dict[str, dict[str, Any]] = {}
-    for prefix, name in (("demo", "wec_sphere.toml"), ("x2", "wec_sphere_energy_x2.toml")):
+    for prefix, name in (
+        ("demo", "wec_sphere_published.toml"),
+        ("x2", "wec_sphere_energy_x2.toml"),
+    ):
         summary = wearlife.run(EXAMPLES / name).summary
         for path, (stem, fmt) in RUN_KEYS.items():
             out[f"{prefix}.{stem}"] = _entry(_get(summary, path), fmt)
@@ -110,13 +113,13 @@ def group_runs() -> dict[str, dict[str, Any]]:
 
 
 def group_seeds(seeds: int = 10) -> dict[str, dict[str, Any]]:
-    """The bundled WEC case over ``seeds`` phase seeds 1000.. : mean, min and max."""
+    """The published WEC case (the demo's) over ``seeds`` phase seeds 1000.. : mean, min and max."""
     import tomllib
 
     import wearlife
     from wearlife.config import parse_case
 
-    path = EXAMPLES / "wec_sphere.toml"
+    path = EXAMPLES / "wec_sphere_published.toml"
     data = tomllib.loads(path.read_text(encoding="utf-8"))
     rows = []
     for k in range(seeds):
@@ -175,6 +178,19 @@ def group_long_term(workers: int = 2) -> dict[str, dict[str, Any]]:
         for mode in ("operating", "survival"):
             out[f"lt.energy_share.{mode}"] = _entry(100 * lt["energy_share"][mode], ".1f")
         out["lt.end_stop_states"] = _entry(lt["end_stop_states"]["engaged"], "d")
+        infeasible = lt["infeasible_states"]
+        out["lt.infeasible.count"] = _entry(infeasible["count"], "d")
+        out["lt.infeasible.probability"] = _entry(infeasible["probability"], ".3f")
+        share = infeasible["wear_share_operated"]
+        out["lt.infeasible.wear_share"] = _entry(100 * share, ".1f")
+        # moved to a locked survival their wear leaves the sum: T / (1 - share) exactly
+        out["lt.infeasible.life_survival_h"] = _entry(lt["life"]["hours"] / (1.0 - share), ".0f")
+        control = [s for s in infeasible["states"] if "control" in s["reasons"]]
+        rated = [s for s in infeasible["states"] if "seal_rating" in s["reasons"]]
+        out["lt.infeasible.control"] = _entry(len(control), "d")
+        out["lt.infeasible.rating"] = _entry(len(rated), "d")
+        sealed = [s["mean_sealed_pressure"] / 1e6 for s in infeasible["states"]] or [0.0]
+        out["lt.infeasible.sealed_max_mpa"] = _entry(max(sealed), ".3g")
         out["lt.wear_rate_jump_2m"] = _entry(_jump_ratio(states, 2.0), ".2f")
         for i, row in enumerate(lt["top_contributors"][:3], start=1):
             out[f"lt.top{i}.hs"] = _entry(row["hs"], ".3g")

@@ -54,6 +54,27 @@ class LongTermSection(Model):
     survival_contact_pressure: PositiveFloat | None = Field(
         None, description='mean contact pressure of the seal in survival ("sliding") [Pa]'
     )
+    infeasible_policy: Literal["operate", "survival"] = Field(
+        "operate",
+        description="an operating state whose control cannot meet its limits or whose sealed "
+        'pressure exceeds seal_pressure_rating: "operate" (counted as simulated, listed and '
+        'warned) or "survival" (moved to survival_motion) [-]',
+    )
+    seal_pressure_rating: PositiveFloat | None = Field(
+        None,
+        description="pressure rating of the seal, checked against every operating state's mean "
+        "sealed pressure [Pa]",
+    )
+    water_depth: PositiveFloat | None = Field(
+        None,
+        description="water depth of the site, for the finite-depth energy flux of each state "
+        "[m]; none: deep water",
+    )
+    state_duration: PositiveFloat = Field(
+        10800.0,
+        description="duration of a sea state, over which its extremes (end-stop contacts, "
+        "largest heave) are estimated from the peaks of its records [s]",
+    )
     seed: int = Field(
         12345, ge=0, description="base seed; each state's seed derives from it and its index [-]"
     )
