@@ -6,6 +6,11 @@ Coefficients per speed default to seed 2 Table 4 (for the speeds it lists); give
 (eqs. 5.18, 5.21-5.23) on the simulated cycle of each speed. ``coefficients = "average"``
 (default, as the seed evaluates Figs. 5.6-5.7) applies one set, the average over the speeds, at
 every speed; ``"per_speed"`` each speed's own set.
+
+``wear_law`` picks how the worn profile enters the rate (:mod:`wearlife.wear.worn_profile`):
+``"continuous"`` (default) the asperity-contact power of the worn face scales the steady term,
+with a film-independent floor share of it; ``"thesis"`` the thesis's law as printed (no wear at
+lambda >= lambda_h, the whole law on the worn face's friction work).
 """
 
 from __future__ import annotations
@@ -20,6 +25,18 @@ from wearlife.config.base import Model, NonNegativeFloat, PositiveFloat, Probabi
 class RunningInWearSection(Model):
     """``[wear]``: running-in wear law, hours, worn-width limit and uncertainty."""
 
+    wear_law: Literal["continuous", "thesis"] = Field(
+        "continuous",
+        description="continuous: steady wear on the asperity-contact power with a floor; "
+        "thesis: the thesis's law, zero wear at lambda >= lambda_h",
+    )
+    floor_share: float = Field(
+        0.5,
+        ge=0.0,
+        le=1.0,
+        description="share of the steady rate that does not depend on the film "
+        "(abrasive/corrosive), continuous law [-]",
+    )
     hours: PositiveFloat = Field(500.0, description="engine hours for wear_after_hours [h]")
     worn_width_limit: PositiveFloat = Field(
         0.1e-3,

@@ -5,6 +5,13 @@ opened, :mod:`wearlife.wear.worn_profile`) with the friction model and coefficie
 case's wear block; the worn width, crown height, wear power and blow-by over the hours, the
 life to the limit, and the film and friction of the new ring (0 h) beside the worn one (after
 the stated hours), with the no-feedback worn width for comparison.
+
+The power of each depth node follows ``[wear] wear_law``: ``"continuous"`` the steady-term
+power :math:`\\bar P_s(d)` of :mod:`wearlife.wear.mixed_regime_wear` (asperity contact of the
+worn face plus a floor), the running-in term held on the new face; ``"thesis"`` the worn
+face's wear-active friction power for both terms. Where the limit is not reached the summary
+says why, with the numbers: depth where the wear stalls, film margin
+:math:`\\lambda_{min}/\\lambda_h` and the life at the floor rate.
 """
 
 from __future__ import annotations
@@ -16,9 +23,11 @@ import numpy as np
 import xarray as xr
 
 from wearlife.config.diesel import DieselCase
+from wearlife.constants import SECONDS_PER_HOUR
 from wearlife.engine.cycle import CycleResult
 from wearlife.wear.fire_ring import DieselWear
-from wearlife.wear.running_in import integrals_of_cycle
+from wearlife.wear.mixed_regime_wear import contact_power, steady_power
+from wearlife.wear.running_in import RunningInCoefficients, integrals_of_cycle
 from wearlife.wear.worn_profile import CrownGeometry, FeedbackWear, NodeState, wear_with_feedback
 
 __all__ = ["SpeedFeedback", "WearFeedback", "wear_feedback"]
@@ -33,6 +42,9 @@ class SpeedFeedback:
     new: CycleResult
     worn: CycleResult
     worn_width_without_feedback: np.ndarray  # on history.hours [m]
+    steady_rate_new: float  # thesis's steady rate c on the new face, gamma P_w(0)/A [m/s]
+    history_coefficients: RunningInCoefficients
+    face_area: float  # pi D_r T_r [m^2]
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -41,13 +53,28 @@ class WearFeedback:
 
     speeds: list[SpeedFeedback]
     hours: float
+    limit: float
+    lambda_hydrodynamic: float
+    wear_law: str
+    floor_share: float
 
     def summary(self) -> dict[str, dict]:
         """Per speed (key ``f"{rpm:g}"``) the ``feedback`` block of the summary (SI, h)."""
         out = {}
         for s in self.speeds:
             h = s.history
+            gamma = s.history_coefficients.gamma
+            steady_after = gamma * float(h.wear_power[-1]) / s.face_area
             out[f"{s.speed_rpm:g}"] = {
+                "wear_law": self.wear_law,
+                "steady_rate_m_per_h": {
+                    "new_face": s.steady_rate_new * SECONDS_PER_HOUR,
+                    "after_hours": steady_after * SECONDS_PER_HOUR,
+                },
+                "film_margin": {
+                    "0h": float(s.new.film_parameter.min()) / self.lambda_hydrodynamic,
+                    "after_hours": float(s.worn.film_parameter.min()) / self.lambda_hydrodynamic,
+                },
                 "worn_width_after_hours": float(h.worn_width[-1]),
                 "worn_width_after_hours_without_feedback": float(s.worn_width_without_feedback[-1]),
                 "depth_after_hours": float(h.depth[-1]),
@@ -68,7 +95,31 @@ class WearFeedback:
                     "after_hours": float(h.wear_power[-1]),
                 },
             }
+            if h.life_hours is None:
+                out[f"{s.speed_rpm:g}"]["life_not_reached"] = self._why(s)
         return out
+
+    def _why(self, s: SpeedFeedback) -> dict:
+        """Why the limit is not reached: where the wear stops, film margin, floor-rate life."""
+        h = s.history
+        floor = self.floor_share * s.steady_rate_new if self.wear_law == "continuous" else 0.0
+        margin = float(s.worn.film_parameter.min()) / self.lambda_hydrodynamic
+        depth = float(h.depth[-1])
+        return {
+            "reason": (
+                f"the wear stalls at a crown-tip depth of {depth * 1e6:.3g} um (worn width "
+                f"{h.worn_width[-1] * 1e6:.3g} um): the worn face's minimum film is "
+                f"{margin:.3g} x the wear-free film lambda_h sigma"
+                + (
+                    ""
+                    if floor > 0.0
+                    else "; the law has no film-independent floor, so no finite life"
+                )
+            ),
+            "saturation_depth": depth,
+            "film_margin": margin,
+            "floor_rate_life_hours": self.limit / floor / SECONDS_PER_HOUR if floor > 0 else None,
+        }
 
     def hours_dataset(self) -> xr.Dataset:
         """Worn width with feedback, crown height, blow-by, wear power on (speed, hours)."""
@@ -124,13 +175,30 @@ def wear_feedback(
     )
     by_speed = {sw.speed_rpm: sw for sw in wear.speeds}
     hours_ds = wear.hours_dataset()
+    continuous = w.wear_law == "continuous"
     out = []
     for i, new in enumerate(results):
         sw = by_speed[float(new.speed_rpm)]
+        power_new = integrals_of_cycle(new, lambda_hydrodynamic=lam_h).mean_wear_power
+        contact_new = contact_power(new)
 
-        def node(depth: float, i: int = i, new: CycleResult = new) -> NodeState:
+        def node(
+            depth: float,
+            i: int = i,
+            new: CycleResult = new,
+            power_new: float = power_new,
+            contact_new: float = contact_new,
+        ) -> NodeState:
             cycle = new if depth == 0.0 else simulate_worn(i, depth)
-            power = integrals_of_cycle(cycle, lambda_hydrodynamic=lam_h).mean_wear_power
+            if continuous:
+                power = steady_power(
+                    wear_power_new=power_new,
+                    contact_new=contact_new,
+                    contact_worn=contact_power(cycle),
+                    floor_share=w.floor_share,
+                )
+            else:
+                power = integrals_of_cycle(cycle, lambda_hydrodynamic=lam_h).mean_wear_power
             return NodeState(depth=depth, wear_power=power, blowby=cycle.blowby)
 
         history = wear_with_feedback(
@@ -145,6 +213,7 @@ def wear_feedback(
             crown_steps=w.feedback_crown_steps,
             flat_step=w.feedback_flat_step,
             samples=wear.hour_grid.size,
+            running_in_power=power_new if continuous else None,
         )
         depth = float(history.depth[-1])
         worn = new if depth == 0.0 else simulate_worn(i, depth)
@@ -155,6 +224,16 @@ def wear_feedback(
                 new=new,
                 worn=worn,
                 worn_width_without_feedback=hours_ds["worn_width"].sel(speed=sw.speed_rpm).values,
+                steady_rate_new=sw.coefficients.gamma * power_new / wear.geometry.face_area,
+                history_coefficients=sw.coefficients,
+                face_area=wear.geometry.face_area,
             )
         )
-    return WearFeedback(speeds=out, hours=w.hours)
+    return WearFeedback(
+        speeds=out,
+        hours=w.hours,
+        limit=w.worn_width_limit,
+        lambda_hydrodynamic=lam_h,
+        wear_law=w.wear_law,
+        floor_share=w.floor_share,
+    )

@@ -21,7 +21,18 @@ Feedback. The wear law of :mod:`wearlife.wear.running_in`, cycle-averaged,
           \\frac{\\bar P_w(d(W_w))}{\\pi D_r T_r} ,
 
 now with the wear-active friction power :math:`\\bar P_w` of the cycle re-solved on the worn
-face. The cycle is re-solved at depth nodes (``crown_steps`` uniform steps over the crown
+face (``wear_law = "thesis"``). The thesis's :math:`\\alpha` term was fitted to the measured
+running-in of rings whose face edges wore away as they ran in: it already stands for the
+change of geometry. The continuous law (:mod:`wearlife.wear.fire_ring_feedback`) therefore
+keeps the running-in term on the new face's power :math:`\\bar P_w(0)` (``running_in_power``)
+and lets only the steady term follow the worn face,
+
+.. math:: \\frac{dW_w}{dt} = \\frac{\\alpha e^{-\\beta \\bar U_p t}\\,\\bar P_w(0)
+          + \\gamma\\,\\bar P_s(d)}{\\pi D_r T_r} ,
+
+with :math:`\\bar P_s(d)` the steady-term power the caller supplies per depth node.
+
+The cycle is re-solved at depth nodes (``crown_steps`` uniform steps over the crown
 height, then ``flat_step`` apart once the crown is gone and only the gap still changes),
 computed when the wear first reaches them (an interval across which the wear power changes
 more than twofold or falls to nothing, the wear stalling there, is bisected up to eight
@@ -232,6 +243,7 @@ def wear_with_feedback(
     crown_steps: int = 16,
     flat_step: float = 10e-6,
     samples: int = 201,
+    running_in_power: float | None = None,
 ) -> FeedbackWear:
     """Worn width over ``hours`` with the worn profile fed back into the cycle.
 
@@ -255,6 +267,9 @@ def wear_with_feedback(
         Node spacing once the crown is gone [m].
     samples : int
         Points of the reported history.
+    running_in_power : float, optional
+        Power of the running-in (:math:`\\alpha`) term [W], held at the new face's value
+        (continuous law); None: the node's power as for the steady term (thesis law).
     """
     check_positive("hours", hours, "h")
     check_positive("limit", limit, "m")
@@ -267,9 +282,14 @@ def wear_with_feedback(
     decay = coefficients.beta * check_positive("mean_sliding_speed", mean_sliding_speed, "m/s")
     area = geometry.face_area
 
+    if running_in_power is not None:
+        check_nonnegative("running_in_power", running_in_power, "W")
+
     def rate(t: float, w: np.ndarray) -> list[float]:
-        k = coefficients.alpha * math.exp(-decay * t) + coefficients.gamma
-        return [k * max(nodes.at(crown.depth(max(w[0], 0.0)))[0], 0.0) / area]
+        power = max(nodes.at(crown.depth(max(w[0], 0.0)))[0], 0.0)
+        running_in = power if running_in_power is None else running_in_power
+        excess = coefficients.alpha * math.exp(-decay * t)
+        return [(excess * running_in + coefficients.gamma * power) / area]
 
     def reached(t: float, w: np.ndarray) -> float:
         return w[0] - limit
