@@ -58,7 +58,7 @@ def test_table4_averages_and_the_seeds_band_statements():
 def test_wear_block_with_synthetic_cycles(cycles):
     wear = diesel_wear(cycles, hours=400.0, limit=0.1e-3, samples=2000)
     s = wear.summary
-    assert s["coefficient_source"] == "seed 2 Table 4"
+    assert s["coefficient_source"] == "Table 4 of the thesis"
     assert s["coefficient_mode"] == "average"
     for n in PEAKS:
         block = s["speeds"][f"{n}"]

@@ -372,10 +372,15 @@ def run(loaded: LoadedCase) -> CaseResult:
         "wear": {k: v for k, v in wear.summary.items() if k != "speeds"},
         "friction_models": _friction_models(loaded, engine, results, wear, thesis_work),
         "notes": {
-            "power": "brake_power_kW = BMEP V_D N/120 (four stroke, N rev/min). Seed Table 3's "
-            "power is reproduced by brake_power_table3_convention_kW, which uses its N_max "
-            "column = pi N/120 in place of N/60: a factor pi/2 = 1.571 above the four-stroke "
-            "relation.",
+            "power": "brake_power_kW = BMEP V_D N/120 (four stroke, N rev/min) is the brake "
+            "power. Validation record: the thesis's Table 3 prints reference_power_kW, which "
+            "brake_power_table3_convention_kW reproduces with its N_max column = pi N/120 in "
+            "place of N/60 (31.4 'rev/s' at 1200 rpm): a factor pi/2 = 1.571 above the "
+            "four-stroke relation.",
+            "life": "speeds.<rpm>.feedback.life_hours (with [wear] feedback) else "
+            "speeds.<rpm>.life_hours is the life to wear.worn_width_limit; "
+            "speeds.<rpm>.wear_after_hours is the new face without feedback, the thesis's "
+            "calibration history; a life_not_reached block says why where there is no life.",
             "blowby": "blowby_g_per_s: mean mass flow through the oil-ring gap into the "
             "crankcase, one cylinder; blowby_engine_g_per_s: all cylinders",
         },
@@ -411,13 +416,20 @@ def run(loaded: LoadedCase) -> CaseResult:
 
 
 def _table(speeds: dict[str, dict], cfg: DieselCase) -> list[tuple[str, float, float | None]]:
-    """Rows for the CLI: per speed pressures and power beside seed Table 3, and ring wear.
+    """Rows for the CLI: per speed pressures beside Table 3's targets, power, and ring wear.
 
-    The wear rows are the worn width after the stated hours and the life to the worn-width
-    limit (inf where the limit is not reached within ``wear.max_hours``).
+    Per speed one brake power (four stroke, BMEP V_D N/120; Table 3's printed value and its
+    convention are in the summary's validation record) and one life: the row named "life"
+    (with ``[wear] feedback`` the worn face fed back, else the new face). The worn width after
+    the stated hours is of the same model; "new face (calibration)" is the calibration
+    history (the thesis's law on the new ring, no feedback). Where the limit is not reached, no life row but
+    the reason in numbers: crown-tip depth where the wear stalls, film margin
+    lambda_min/lambda_h and the life at the floor rate (where the law has a floor).
     """
     pr = cfg.pressure
-    hours, limit_mm = cfg.wear.hours, cfg.wear.worn_width_limit * 1e3
+    w = cfg.wear
+    hours, limit_mm = w.hours, w.worn_width_limit * 1e3
+    model = "worn face" if w.feedback else "new face"
     rows: list[tuple[str, float, float | None]] = []
     for i, (rpm, out) in enumerate(speeds.items()):
         peak = None if pr.peak_pressure is None else pr.peak_pressure[i] / 1e3
@@ -425,36 +437,54 @@ def _table(speeds: dict[str, dict], cfg: DieselCase) -> list[tuple[str, float, f
         rows += [
             (f"{rpm} rpm peak pressure [kPa]", out["peak_pressure_kPa"], peak),
             (f"{rpm} rpm IMEP [kPa]", out["imep_kPa"], imep),
-            (
-                f"{rpm} rpm brake power, Table 3 convention [kW]",
-                out["brake_power_table3_convention_kW"],
-                out.get("reference_power_kW"),
-            ),
             (f"{rpm} rpm brake power, four-stroke [kW]", out["brake_power_kW"], None),
             (f"{rpm} rpm friction power [W]", out["friction_power_W"], None),
-            (
-                f"{rpm} rpm worn width after {hours:g} h [um]",
-                out["wear_after_hours"]["worn_width"] * 1e6,
-                None,
-            ),
-            (
-                f"{rpm} rpm life to {limit_mm:g} mm worn width [h]",
-                math.inf if out["life_hours"] is None else out["life_hours"],
-                None,
-            ),
         ]
         fb = out.get("feedback")
+        life = out["life_hours"] if fb is None else fb["life_hours"]
+        width = (
+            out["wear_after_hours"]["worn_width"] if fb is None else fb["worn_width_after_hours"]
+        )
+        if life is not None:
+            rows.append((f"{rpm} rpm life to {limit_mm:g} mm worn width, {model} [h]", life, None))
+        else:
+            if fb is None:
+                rows.append(
+                    (
+                        f"{rpm} rpm no life: steady rate [nm/h]",
+                        out["life_not_reached"]["steady_rate_m_per_h"] * 1e9,
+                        None,
+                    )
+                )
+            else:
+                why = fb["life_not_reached"]
+                rows += [
+                    (
+                        f"{rpm} rpm no life: wear stalls at depth [um]",
+                        why["saturation_depth"] * 1e6,
+                        None,
+                    ),
+                    (
+                        f"{rpm} rpm no life: film margin lambda_min/lambda_h",
+                        why["film_margin"],
+                        None,
+                    ),
+                ]
+                if why["floor_rate_life_hours"] is not None:
+                    rows.append(
+                        (
+                            f"{rpm} rpm life at the floor rate [h]",
+                            why["floor_rate_life_hours"],
+                            None,
+                        )
+                    )
+        rows.append((f"{rpm} rpm worn width after {hours:g} h, {model} [um]", width * 1e6, None))
         if fb is not None:
-            rows += [
+            rows.append(
                 (
-                    f"{rpm} rpm worn width after {hours:g} h, profile feedback [um]",
-                    fb["worn_width_after_hours"] * 1e6,
+                    f"{rpm} rpm worn width after {hours:g} h, new face (calibration) [um]",
+                    out["wear_after_hours"]["worn_width"] * 1e6,
                     None,
-                ),
-                (
-                    f"{rpm} rpm life to {limit_mm:g} mm, profile feedback [h]",
-                    math.inf if fb["life_hours"] is None else fb["life_hours"],
-                    None,
-                ),
-            ]
+                )
+            )
     return rows

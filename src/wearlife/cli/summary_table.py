@@ -27,7 +27,8 @@ def print_summary(console: Console, err: Console, loaded: LoadedCase, result: Ca
             for key, value in result.summary.get(section, {}).items():
                 if isinstance(value, float | int) and not isinstance(value, bool):
                     rows.append((f"{section}.{key}", value, None))
-    has_reference = any(ref is not None for _, _, ref in rows)
+    # the published column is Yang, Hals & Moan's Table 1: only a wec case can be that case
+    has_reference = loaded.kind == "wec" and any(ref is not None for _, _, ref in rows)
     differs = published.differences(loaded) if has_reference else []
     with_reference = has_reference and not differs
     title = "wearlife vs Yang, Hals & Moan, Table 1" if with_reference else "wearlife summary"

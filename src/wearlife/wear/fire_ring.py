@@ -29,6 +29,7 @@ from wearlife.wear.calibration import (
     recalibrate,
     schneider_from_coefficients,
 )
+from wearlife.wear.mixed_regime_wear import WEAR_LAWS, worn_width_rate_continuous
 from wearlife.wear.running_in import (
     LAMBDA_HYDRODYNAMIC,
     CycleWearIntegrals,
@@ -289,6 +290,8 @@ def diesel_wear(
     max_hours: float = 1.0e6,
     histories: Mapping[float, tuple[np.ndarray, np.ndarray]] | None = None,
     confidence: float = 0.95,
+    wear_law: str = "continuous",
+    floor_share: float = 0.5,
 ) -> DieselWear:
     """Fire-ring wear at every simulated speed.
 
@@ -328,7 +331,16 @@ def diesel_wear(
         taken from ``coefficients``; the summary then has a ``calibration`` block per speed.
     confidence : float
         Level of the fitted intervals.
+    wear_law : {"continuous", "thesis"}
+        How the rate over one cycle is spread (:mod:`wearlife.wear.mixed_regime_wear`):
+        ``continuous`` on the asperity contact plus a floor share ``floor_share``, ``thesis``
+        on the friction work while :math:`\\lambda < \\lambda_h`. Both give the same cycle
+        mean, hence the same worn width and life on the new face.
+    floor_share : float
+        Film-independent share :math:`\\phi` of the steady rate (continuous law) [-].
     """
+    if wear_law not in WEAR_LAWS:
+        raise InputError("wear.wear_law", wear_law, f"must be one of {WEAR_LAWS}")
     if mode not in COEFFICIENT_MODES:
         raise InputError("wear.coefficients", mode, f"must be one of {COEFFICIENT_MODES}")
     cycles = list(cycles)
@@ -371,9 +383,20 @@ def diesel_wear(
             geometry=geometry,
             lambda_hydrodynamic=lambda_hydrodynamic,
         )
-        rate_new = worn_width_rate_over_cycle(coefficients=coef, **common_args)
-        steady = RunningInCoefficients(alpha=0.0, beta=coef.beta, gamma=coef.gamma)
-        rate_steady = worn_width_rate_over_cycle(coefficients=steady, **common_args)
+        if wear_law == "continuous" and hasattr(cycle, "boundary_friction"):
+            spread = dict(
+                piston_velocity=cycle.piston_velocity,
+                boundary_friction=cycle.boundary_friction,
+                wear_power_new=integrals[n].mean_wear_power,
+                face_area=geometry.face_area,
+                floor_share=floor_share,
+            )
+            rate_new = worn_width_rate_continuous(coefficient=coef.alpha + coef.gamma, **spread)
+            rate_steady = worn_width_rate_continuous(coefficient=coef.gamma, **spread)
+        else:
+            rate_new = worn_width_rate_over_cycle(coefficients=coef, **common_args)
+            steady = RunningInCoefficients(alpha=0.0, beta=coef.beta, gamma=coef.gamma)
+            rate_steady = worn_width_rate_over_cycle(coefficients=steady, **common_args)
         try:
             life = time_to_worn_width(
                 limit,
@@ -408,7 +431,7 @@ def diesel_wear(
     if histories is not None:
         source = "fitted to wear-rate histories"
     elif coefficients is TABLE4:
-        source = "seed 2 Table 4"
+        source = "Table 4 of the thesis"
     else:
         source = "case file"
     summary = {
@@ -418,6 +441,8 @@ def diesel_wear(
         "ring": {"diameter": geometry.diameter, "thickness": geometry.thickness},
         "speeds": summaries,
         "coefficient_source": source,
+        "wear_law": wear_law,
+        "floor_share": floor_share,
         "coefficient_mode": mode,
         "coefficient_table": coefficient_table(per_speed),
         "table4": coefficient_table(TABLE4),
@@ -472,6 +497,15 @@ def _speed_summary(
             * per_h,
         },
     }
+    if w.life_hours is None:
+        steady = out["worn_width_rate_m_per_h"]["steady"]
+        out["life_not_reached"] = {
+            "reason": (
+                f"the worn width stays below the limit: steady rate {steady * 1e9:.3g} nm/h "
+                f"(mean wear-active friction power {w.integrals.mean_wear_power:.3g} W)"
+            ),
+            "steady_rate_m_per_h": steady,
+        }
     c = w.coefficients
     if w.integrals.mean_wear_power > 0.0 and min(c.alpha, c.beta, c.gamma) > 0.0 and relative > 0:
         out["uncertainty"] = propagate(
@@ -529,6 +563,8 @@ def wear_from_case(
         max_hours=w.max_hours,
         histories=histories,
         confidence=w.confidence,
+        wear_law=w.wear_law,
+        floor_share=w.floor_share,
     )
 
 
