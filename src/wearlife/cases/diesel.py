@@ -422,8 +422,8 @@ def _table(speeds: dict[str, dict], cfg: DieselCase) -> list[tuple[str, float, f
     convention are in the summary's validation record) and one life: the row named "life"
     (with ``[wear] feedback`` the worn face fed back, else the new face). The worn width after
     the stated hours is of the same model; "new face (calibration)" is the calibration
-    history (the thesis's law on the new ring, no feedback). Where the limit is not reached, no life row but
-    the reason in numbers: crown-tip depth where the wear stalls, film margin
+    history (the thesis's law on the new ring, no feedback). Where the limit is not reached,
+    no life row but the reason in numbers: crown-tip depth where the wear stalls, film margin
     lambda_min/lambda_h and the life at the floor rate (where the law has a floor).
     """
     pr = cfg.pressure
