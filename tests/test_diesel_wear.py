@@ -185,8 +185,8 @@ def test_case_run_has_the_wear_outputs(coarse_case, tmp_path, capsys):
         assert abs(s["peak_pressure_error_pct"]) < 0.5 and abs(s["imep_error_pct"]) < 0.5
     for n in PEAKS:  # the terminal table shows each speed's wear and life
         s = summary["speeds"][f"{n}"]
-        assert f"{n} rpm worn width after 500 h [um]" in printed
-        assert f"{n} rpm life to 0.1 mm worn width [h]" in printed
+        assert f"{n} rpm worn width after 500 h, new face [um]" in printed
+        assert f"{n} rpm life to 0.1 mm worn width, new face [h]" in printed
         assert f"{s['wear_after_hours']['worn_width'] * 1e6:.6g}" in printed
         assert f"{s['life_hours']:.6g}" in printed
     assert summary["wear"]["hours"] == 500.0
