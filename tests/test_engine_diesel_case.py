@@ -93,6 +93,23 @@ def test_profile_feedback_outputs(run_dir):
         assert (run_dir / f"{stem}.png").stat().st_size > 1000
 
 
+def test_bundled_case_has_a_finite_life_at_every_speed(run_dir):
+    """Continuous law with the worn face fed back: a life at every speed, and a steady rate
+    after the hours no lower than the floor share of the thesis's steady rate c."""
+    summary = json.loads((run_dir / "summary.json").read_text())
+    for block in summary["speeds"].values():
+        fb = block["feedback"]
+        assert fb["wear_law"] == "continuous"
+        assert fb["life_hours"] is not None and 0.0 < fb["life_hours"] < 1e6
+        assert "life_not_reached" not in fb
+        rates = fb["steady_rate_m_per_h"]
+        assert rates["new_face"] == pytest.approx(block["worn_width_rate_m_per_h"]["steady"])
+        assert rates["after_hours"] >= 0.5 * rates["new_face"]
+        # bound: the running-in term is the new face's and the steady term at least phi = 0.5
+        # of its new-face value, so the worn width is at least phi x the new-face one
+        assert fb["worn_width_after_hours"] > 0.5 * fb["worn_width_after_hours_without_feedback"]
+
+
 def test_timeseries_and_figures(run_dir):
     with xr.open_dataset(run_dir / "timeseries.nc", engine="h5netcdf") as ds:
         assert ds["crank_angle"].attrs["units"] == "rad"
