@@ -14,7 +14,7 @@ import sys
 import time
 from pathlib import Path
 
-from wearlife.cases.diesel import _simulate, worn_engine
+from wearlife.cases.diesel import simulate, worn_engine
 from wearlife.config import load_case
 from wearlife.engine.cycle import simulate_cycle, with_friction_model
 from wearlife.wear.fire_ring import wear_from_case
@@ -39,7 +39,7 @@ def feedback_widths(loaded, model: str, halve: bool) -> tuple[dict, dict, float]
     cfg = cfg.model_copy(update={"wear": w, "lubrication": lub})
     loaded = loaded.__class__(**{**vars(loaded), "config": cfg})
     start = time.perf_counter()
-    engine, inputs, results = _simulate(loaded)
+    engine, inputs, results = simulate(loaded)
     lam_h = cfg.lubrication.lambda_hydrodynamic
     thesis = {
         r.speed_rpm: integrals_of_cycle(

@@ -51,7 +51,7 @@ from wearlife.tribology.mixed_friction import (
 from wearlife.tribology.ring_film import RingFace
 from wearlife.tribology.viscosity import vogel_oil
 from wearlife.wear.fire_ring import DieselWear, wear_from_case
-from wearlife.wear.fire_ring_feedback import wear_feedback
+from wearlife.wear.fire_ring_feedback import WearFeedback, wear_feedback
 from wearlife.wear.running_in import CycleWearIntegrals, integrals_of_cycle
 
 __all__ = ["KIND", "engine_from_config", "run", "simulate_speeds"]
@@ -146,11 +146,12 @@ def speed_inputs(loaded: LoadedCase, engine: DieselEngine) -> list[dict]:
 
 def simulate_speeds(loaded: LoadedCase) -> tuple[DieselEngine, list[CycleResult]]:
     """The engine and one :class:`CycleResult` per speed of the case."""
-    engine, _, results = _simulate(loaded)
+    engine, _, results = simulate(loaded)
     return engine, results
 
 
-def _simulate(loaded: LoadedCase) -> tuple[DieselEngine, list[dict], list[CycleResult]]:
+def simulate(loaded: LoadedCase) -> tuple[DieselEngine, list[dict], list[CycleResult]]:
+    """The engine, each speed's cylinder-pressure input and its :class:`CycleResult`."""
     cfg: DieselCase = loaded.config
     engine = engine_from_config(cfg)
     inputs = speed_inputs(loaded, engine)
@@ -160,6 +161,42 @@ def _simulate(loaded: LoadedCase) -> tuple[DieselEngine, list[dict], list[CycleR
         for rpm, kw in zip(cfg.engine.speeds_rpm, inputs, strict=True)
     ]
     return engine, inputs, results
+
+
+def ring_wear(
+    loaded: LoadedCase,
+    engine: DieselEngine,
+    inputs: list[dict],
+    results: list[CycleResult],
+    *,
+    uncertainty: bool = True,
+) -> tuple[DieselWear, WearFeedback | None, dict[float, CycleWearIntegrals]]:
+    """Fire-ring wear of the simulated cycles (thesis ch. 5 law, ``[wear]``).
+
+    Returns the no-feedback wear, the feedback wear (None without ``[wear] feedback``) and the
+    thesis-rule friction work of the same cycles, the work Table 4 was calibrated on.
+    """
+    cfg: DieselCase = loaded.config
+    lam_h = cfg.lubrication.lambda_hydrodynamic
+    thesis_work = {
+        r.speed_rpm: integrals_of_cycle(
+            with_friction_model(r, engine, "thesis"), lambda_hydrodynamic=lam_h
+        )
+        for r in results
+    }
+    calibrated_on = None if engine.friction_model == "thesis" else thesis_work
+    wear = wear_from_case(
+        cfg, results, loaded.resolve, calibrated_on=calibrated_on, uncertainty=uncertainty
+    )
+    if not cfg.wear.feedback:
+        return wear, None, thesis_work
+
+    def simulate_worn(i: int, depth: float) -> CycleResult:
+        worn = worn_engine(engine, depth, cfg.wear.gap_flow_depth)
+        step = cfg.simulation.crank_angle_step
+        return simulate_cycle(worn, cfg.engine.speeds_rpm[i], step=step, **inputs[i])
+
+    return wear, wear_feedback(cfg, results, wear, simulate_worn), thesis_work
 
 
 def worn_engine(engine: DieselEngine, depth: float, gap_flow_depth: float) -> DieselEngine:
@@ -333,31 +370,14 @@ def _dataset(results: list[CycleResult]) -> xr.Dataset:
 def run(loaded: LoadedCase) -> CaseResult:
     """Run all speeds of a ``diesel`` case."""
     cfg: DieselCase = loaded.config
-    engine, inputs, results = _simulate(loaded)
+    engine, inputs, results = simulate(loaded)
     speeds = {f"{r.speed_rpm:g}": _speed_summary(r, engine, cfg, i) for i, r in enumerate(results)}
     for rpm, out in speeds.items():
         check_solution(rpm, out)
-    lam_h = cfg.lubrication.lambda_hydrodynamic
-    thesis_work = {  # the friction work Table 4 was calibrated on: the seed's rule, same film
-        r.speed_rpm: integrals_of_cycle(
-            with_friction_model(r, engine, "thesis"), lambda_hydrodynamic=lam_h
-        )
-        for r in results
-    }
-    calibrated_on = None if engine.friction_model == "thesis" else thesis_work
-    # fire-ring running-in wear, seed ch. 5
-    wear = wear_from_case(cfg, results, loaded.resolve, calibrated_on=calibrated_on)
+    wear, feedback, thesis_work = ring_wear(loaded, engine, inputs, results)
     for key, block in wear.summary["speeds"].items():
         speeds[key].update(block)
-    feedback = None
-    if cfg.wear.feedback:
-
-        def simulate_worn(i: int, depth: float) -> CycleResult:
-            worn = worn_engine(engine, depth, cfg.wear.gap_flow_depth)
-            step = cfg.simulation.crank_angle_step
-            return simulate_cycle(worn, cfg.engine.speeds_rpm[i], step=step, **inputs[i])
-
-        feedback = wear_feedback(cfg, results, wear, simulate_worn)
+    if feedback is not None:
         for key, block in feedback.summary().items():
             speeds[key]["feedback"] = block
     summary = {
