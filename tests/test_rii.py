@@ -296,3 +296,36 @@ def test_cli_bad_input_exits_2_naming_the_option(args, option, capsys, tmp_path,
     err = capsys.readouterr().err
     assert option in err
     assert not any(tmp_path.iterdir())
+
+
+def test_decay_between_the_counts_is_not_wear():
+    # 7Be counted 100 h apart with no wear: the final count is the initial one decayed
+    half_life = 53.22 * 86400.0
+    dt = 100.0 * 3600.0
+    ci = 1e6
+    cf = ci * math.exp(-math.log(2.0) * dt / half_life)
+    assert 1.0 - cf / ci == pytest.approx(0.0529, abs=5e-4)  # 5.3 % per 100 h
+    assert rii.removed_depth(ci, cf, 10e-6, elapsed=dt, half_life=half_life) == pytest.approx(
+        0.0, abs=1e-15
+    )
+    # uncorrected, the decay reads as 5.3 % of the implanted depth worn
+    assert rii.removed_depth(ci, cf, 10e-6) == pytest.approx(0.0529 * 10e-6, rel=1e-2)
+    # wear on top of the decay is recovered: a tenth of the layer removed
+    worn = 0.9 * cf
+    assert rii.removed_depth(ci, worn, 10e-6, elapsed=dt, half_life=half_life) == pytest.approx(
+        1e-6, rel=1e-9
+    )
+    with pytest.raises(InputError, match="half_life"):
+        rii.removed_depth(ci, cf, 10e-6, elapsed=dt)
+
+
+@pytest.mark.parametrize(("ci", "cf"), [(1e4, 9e3), (400.0, 0.0), (1e6, 1e6)])
+def test_quadrature_error_is_at_most_the_linear_sum(ci, cf):
+    removed, linear = rii.removed_counts(ci, cf)
+    same, quad = rii.removed_counts(ci, cf, combine="quadrature")
+    assert same == removed
+    assert quad == pytest.approx(2.0 * math.sqrt(ci + cf))
+    # sqrt(a + b) <= sqrt(a) + sqrt(b) <= sqrt(2 (a + b)), equal at the ends
+    assert quad <= linear * (1 + 1e-12) and linear <= math.sqrt(2.0) * quad * (1 + 1e-12)
+    with pytest.raises(InputError, match="combine"):
+        rii.removed_counts(ci, cf, combine="other")

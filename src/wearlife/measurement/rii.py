@@ -22,15 +22,24 @@ Equations as reconstructed from the OCR:
   for comparison.
 * (A.5) mean count rate :math:`C_m = \\varepsilon\\,3.7\\times10^4\\,y\\,\\alpha` [counts/s].
 * (A.6) counting time :math:`t_d = C_d / C_m = C_d / (3.7\\times10^{4}\\,y\\,\\alpha\\,
-  \\varepsilon)`. The seed prints the constant as :math:`2.70\\times10^{5}`; the mantissa is
-  :math:`1/3.7 = 0.270`, and :math:`1/(3.7\\times10^4) = 2.70\\times10^{-5}` s µCi: the sign of
-  the exponent is lost (with :math:`10^{5}`, 10^4 counts at 1 µCi and 1 % efficiency would
+  \\varepsilon)`. The thesis's text (as OCR'd) prints the constant as
+  :math:`2.70\\times10^{5}`; the mantissa is :math:`1/3.7 = 0.270`, and
+  :math:`1/(3.7\\times10^4) = 2.70\\times10^{-5}` s µCi: most likely the minus sign of the
+  exponent was lost in the OCR (with :math:`10^{5}`, 10^4 counts at 1 µCi and 1 % efficiency would
   take 8600 years instead of 27 s).
 * (A.7)-(A.9) removed counts :math:`C = C_i - C_f`, removed activity
   :math:`\\alpha_{rm} = \\alpha_0 (C_i - C_f)/C_i`, removed depth
   :math:`d_{rm} = d_0\\,\\alpha_{rm}/\\alpha_0` (uniform dose-depth profile).
 * (A.10)-(A.13) Poisson counts, :math:`\\sigma = \\sqrt{C}`; at 95 % (2 sigma)
-  :math:`C_{rm} = (C_i - C_f) \\pm 2(\\sqrt{C_i} + \\sqrt{C_f})`.
+  :math:`C_{rm} = (C_i - C_f) \\pm 2(\\sqrt{C_i} + \\sqrt{C_f})`, the two errors summed
+  linearly as the thesis does (an upper bound); the two counts are independent, so their
+  errors also combine in quadrature, :math:`\\pm 2\\sqrt{C_i + C_f}` (``combine =
+  "quadrature"``).
+* Decay between the counts (not in the appendix). Counted :math:`\\Delta t` apart, the final
+  count has lost the share :math:`1 - e^{-\\lambda \\Delta t}` to decay, not wear
+  (7Be, :math:`t_{1/2}` = 53.22 d: 5.3 % per 100 h, above a 0.4 % detection limit after about
+  7 h); :func:`removed_depth` with ``elapsed`` and ``half_life`` corrects it,
+  :math:`C_f \\to C_f e^{\\lambda \\Delta t}`.
 * (A.14)-(A.17) measurable only if :math:`C_i - C_f \\ge 2(\\sqrt{C_i} + \\sqrt{C_f})`, i.e.
   :math:`\\sqrt{C_i} - \\sqrt{C_f} \\ge 2`, i.e. :math:`C_f \\le (\\sqrt{C_i} - 2)^2`.
 * (A.18)-(A.21) efficiency :math:`\\varepsilon = C_d/C_t` with 95 % error
@@ -54,6 +63,7 @@ from wearlife.errors import InputError, check_nonnegative, check_positive, check
 
 __all__ = [
     "COUNT_TIME_CONSTANT",
+    "ERROR_COMBINATIONS",
     "PARTICLES_CONSTANT",
     "DetectableWear",
     "counting_time",
@@ -144,14 +154,26 @@ def max_final_count(initial_counts: float) -> float:
     return (math.sqrt(ci) - 2.0) ** 2
 
 
-def removed_counts(initial_counts: float, final_counts: float) -> tuple[float, float]:
+#: How the two counts' 95 % errors combine: the thesis's linear sum or in quadrature.
+ERROR_COMBINATIONS = ("linear", "quadrature")
+
+
+def removed_counts(
+    initial_counts: float, final_counts: float, combine: str = "linear"
+) -> tuple[float, float]:
     """Removed counts and their 95 % half width, eq. (A.13).
 
-    Returns :math:`(C_i - C_f,\\; 2(\\sqrt{C_i} + \\sqrt{C_f}))`.
+    Returns :math:`(C_i - C_f,\\; 2(\\sqrt{C_i} + \\sqrt{C_f}))` (``combine = "linear"``,
+    the thesis) or :math:`(C_i - C_f,\\; 2\\sqrt{C_i + C_f})` (``"quadrature"``: the
+    independent Poisson errors added in quadrature).
     """
     ci = check_nonnegative("initial_counts", initial_counts)
     cf = check_nonnegative("final_counts", final_counts)
-    return ci - cf, 2.0 * (math.sqrt(ci) + math.sqrt(cf))
+    if combine == "linear":
+        return ci - cf, 2.0 * (math.sqrt(ci) + math.sqrt(cf))
+    if combine == "quadrature":
+        return ci - cf, 2.0 * math.sqrt(ci + cf)
+    raise InputError("combine", combine, f"must be one of {ERROR_COMBINATIONS}")
 
 
 def removal_is_measurable(initial_counts: float, final_counts: float) -> bool:
@@ -160,12 +182,32 @@ def removal_is_measurable(initial_counts: float, final_counts: float) -> bool:
     return removed >= half
 
 
-def removed_depth(initial_counts: float, final_counts: float, implant_depth: float) -> float:
-    """Worn depth from the counts, eqs. (A.8)-(A.9): :math:`d_0 (C_i - C_f) / C_i` [m]."""
+def removed_depth(
+    initial_counts: float,
+    final_counts: float,
+    implant_depth: float,
+    *,
+    elapsed: float = 0.0,
+    half_life: float | None = None,
+) -> float:
+    """Worn depth from the counts, eqs. (A.8)-(A.9): :math:`d_0 (C_i - C_f') / C_i` [m].
+
+    :math:`C_f' = C_f e^{\\lambda \\Delta t}` is the final count corrected for the decay over
+    the ``elapsed`` time :math:`\\Delta t` [s] between the two counts (``half_life`` [s]; no
+    correction when it is None or ``elapsed`` is 0, as in the appendix).
+    """
     ci = check_positive("initial_counts", initial_counts)
     cf = check_nonnegative("final_counts", final_counts)
+    dt = check_nonnegative("elapsed", elapsed, "s")
+    if half_life is not None:
+        cf *= math.exp(decay_constant(half_life) * dt)
+    elif dt > 0.0:
+        raise InputError("half_life", half_life, "must be given [s] to correct the decay")
     if cf > ci:
-        raise InputError("final_counts", cf, f"must be <= initial_counts = {ci:g}")
+        corrected = "" if half_life is None else f" (decay-corrected {cf:.6g})"
+        raise InputError(
+            "final_counts", final_counts, f"must be <= initial_counts = {ci:g}{corrected}"
+        )
     return check_positive("implant_depth", implant_depth, "m") * (ci - cf) / ci
 
 
