@@ -35,22 +35,22 @@ def test_table4_averages_and_the_seeds_band_statements():
     assert avg["gamma"]["mean"] == pytest.approx(2.71e-16, rel=0.01)
     # its errors lie between 0.9 and 1 population standard deviation
     for name in ("alpha", "beta", "gamma"):
-        ratio = avg[name]["seed_error"] / avg[name]["std_population"]
+        ratio = avg[name]["thesis_error"] / avg[name]["std_population"]
         assert 0.85 < ratio < 1.0
     # "all alpha and gamma within the error band except at 2100 rpm; beta out at 1500, 1800"
-    assert avg["alpha"]["inside_seed_band"] == {
+    assert avg["alpha"]["inside_thesis_band"] == {
         "1200": True,
         "1500": True,
         "1800": True,
         "2100": False,
     }
-    assert avg["beta"]["inside_seed_band"] == {
+    assert avg["beta"]["inside_thesis_band"] == {
         "1200": True,
         "1500": False,
         "1800": False,
         "2100": True,
     }
-    assert avg["gamma"]["inside_seed_band"]["2100"] is False
+    assert avg["gamma"]["inside_thesis_band"]["2100"] is False
     # gamma at 1200 rpm (1.3) sits on the band's edge 2.71 - 1.4 = 1.31: inside to rounding
     assert abs(TABLE4[1200].gamma - (2.71e-16 - 1.4e-16)) < 0.02e-16
 
@@ -190,7 +190,7 @@ def test_case_run_has_the_wear_outputs(coarse_case, tmp_path, capsys):
         assert f"{s['wear_after_hours']['worn_width'] * 1e6:.6g}" in printed
         assert f"{s['life_hours']:.6g}" in printed
     assert summary["wear"]["hours"] == 500.0
-    assert summary["wear"]["coefficient_table"]["average"]["alpha"]["seed_error"] == 5.7e-16
+    assert summary["wear"]["coefficient_table"]["average"]["alpha"]["thesis_error"] == 5.7e-16
     for n in PEAKS:
         s = summary["speeds"][f"{n}"]
         assert s["alpha"] == TABLE4_AVERAGE["alpha"][0] and s["gamma"] == 2.71e-16

@@ -82,9 +82,9 @@ def coefficient_comparison(table: dict) -> Figure:
         values = [table["per_speed"][str(s)][name] for s in speeds]
         avg = table["average"][name]
         ax.bar(x, values, color="tab:blue", alpha=0.8)
-        lo, hi = avg["seed_mean"] - avg["seed_error"], avg["seed_mean"] + avg["seed_error"]
-        ax.axhspan(lo, hi, color="tab:orange", alpha=0.25, label="seed mean +- error")
-        ax.axhline(avg["seed_mean"], color="tab:orange")
+        lo, hi = avg["thesis_mean"] - avg["thesis_error"], avg["thesis_mean"] + avg["thesis_error"]
+        ax.axhspan(lo, hi, color="tab:orange", alpha=0.25, label="thesis mean +- error")
+        ax.axhline(avg["thesis_mean"], color="tab:orange")
         ax.set_xticks(x, [f"{s:g}" for s in speeds])
         ax.set_xlabel("speed [rpm]")
         ax.set_title(f"{name} [{units[name]}]")

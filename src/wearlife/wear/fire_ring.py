@@ -103,15 +103,15 @@ def coefficient_table(
         out["per_speed"][str(s)] = coefficients[s].as_dict()
     for name in ("alpha", "beta", "gamma"):
         values = np.array([getattr(coefficients[s], name) for s in speeds])
-        seed_mean, seed_err = TABLE4_AVERAGE[name]
+        thesis_mean, thesis_err = TABLE4_AVERAGE[name]
         out["average"][name] = {
             "mean": float(values.mean()),
             "std_population": float(values.std(ddof=0)),
             "std_sample": float(values.std(ddof=1)) if values.size > 1 else 0.0,
-            "seed_mean": seed_mean,
-            "seed_error": seed_err,
-            "inside_seed_band": {
-                str(s): bool(abs(v - seed_mean) <= seed_err)
+            "thesis_mean": thesis_mean,
+            "thesis_error": thesis_err,
+            "inside_thesis_band": {
+                str(s): bool(abs(v - thesis_mean) <= thesis_err)
                 for s, v in zip(speeds, values, strict=True)
             },
         }
