@@ -189,6 +189,15 @@ def test_case_run_has_the_wear_outputs(coarse_case, tmp_path, capsys):
         assert f"{n} rpm life to 0.1 mm worn width, new face [h]" in printed
         assert f"{s['wear_after_hours']['worn_width'] * 1e6:.6g}" in printed
         assert f"{s['life_hours']:.6g}" in printed
+    assert "Yang" not in printed and "seed" not in printed.lower()
+    for n in PEAKS:  # model form: the other coefficient mode beside the calibration interval
+        s = summary["speeds"][f"{n}"]
+        mf = s["model_form"]
+        widths = mf["coefficients"]
+        assert widths["average"] == s["wear_after_hours"]["worn_width"]
+        assert mf["factor"] == pytest.approx(max(widths.values()) / min(widths.values()))
+        lo, hi = mf["worn_width_range"]
+        assert lo < min(widths.values()) and hi > max(widths.values())
     assert summary["wear"]["hours"] == 500.0
     assert summary["wear"]["coefficient_table"]["average"]["alpha"]["thesis_error"] == 5.7e-16
     for n in PEAKS:

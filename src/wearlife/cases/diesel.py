@@ -334,6 +334,41 @@ def _friction_models(
     return out
 
 
+def _model_form(
+    loaded: LoadedCase,
+    results: list[CycleResult],
+    wear: DieselWear,
+    thesis_work: dict[float, CycleWearIntegrals],
+) -> dict[str, dict]:
+    """Model-form spread of the new-face worn width beside the calibration uncertainty.
+
+    The other coefficient mode (``average`` <-> ``per_speed``: Table 4's rows do not agree on
+    one set) is run on the same cycles; per speed the worn width after the hours of both, their
+    factor, and the range that covers both with the calibration block's Monte Carlo 95 %
+    interval (``uncertainty.worn_width.mc_normal_95``) around each.
+    """
+    cfg: DieselCase = loaded.config
+    other = "per_speed" if cfg.wear.coefficients == "average" else "average"
+    alt_cfg = cfg.model_copy(update={"wear": cfg.wear.model_copy(update={"coefficients": other})})
+    calibrated_on = None if cfg.lubrication.friction_model == "thesis" else thesis_work
+    alt = wear_from_case(
+        alt_cfg, results, loaded.resolve, calibrated_on=calibrated_on, uncertainty=False
+    )
+    out = {}
+    for key, block in wear.summary["speeds"].items():
+        own = block["wear_after_hours"]["worn_width"]
+        widths = [own, alt.summary["speeds"][key]["wear_after_hours"]["worn_width"]]
+        lo_rel, hi_rel = (
+            block.get("uncertainty", {}).get("worn_width", {}).get("mc_normal_95", (0.0, 0.0))
+        )
+        out[key] = {
+            "coefficients": {cfg.wear.coefficients: widths[0], other: widths[1]},
+            "factor": max(widths) / min(widths) if min(widths) > 0.0 else None,
+            "worn_width_range": [min(widths) * (1.0 + lo_rel), max(widths) * (1.0 + hi_rel)],
+        }
+    return out
+
+
 def _dataset(results: list[CycleResult]) -> xr.Dataset:
     names = {
         "cylinder_pressure": "cylinder_pressure",
@@ -380,6 +415,8 @@ def run(loaded: LoadedCase) -> CaseResult:
     if feedback is not None:
         for key, block in feedback.summary().items():
             speeds[key]["feedback"] = block
+    for key, block in _model_form(loaded, results, wear, thesis_work).items():
+        speeds[key]["model_form"] = block
     summary = {
         "case": {"kind": KIND, "name": cfg.case.name},
         "engine": {
