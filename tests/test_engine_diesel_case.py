@@ -110,6 +110,21 @@ def test_bundled_case_has_a_finite_life_at_every_speed(run_dir):
         assert fb["worn_width_after_hours"] > 0.5 * fb["worn_width_after_hours_without_feedback"]
 
 
+def test_per_speed_rows_need_a_friction_work_that_falls_faster_than_gamma_rises(run_dir):
+    """docs/diesel.md 3.3: Table 4's gamma rises x4 from 1200 to 2100 rpm while the measured
+    steady rates fall, so the work it was fitted on falls > x4. The thesis rule's work here falls
+    less (per-speed steady rates rise); the asperity-contact work of the same films falls more."""
+    summary = json.loads((run_dir / "summary.json").read_text())
+    fm = summary["friction_models"]
+    gamma_rise = 5.2e-16 / 1.3e-16
+    thesis_fall = fm["thesis"]["1200"]["wear_power_W"] / fm["thesis"]["2100"]["wear_power_W"]
+    contact = fm["load_sharing"]
+    contact_fall = (
+        contact["1200"]["boundary_friction_power_W"] / contact["2100"]["boundary_friction_power_W"]
+    )
+    assert thesis_fall < gamma_rise < contact_fall
+
+
 def test_timeseries_and_figures(run_dir):
     with xr.open_dataset(run_dir / "timeseries.nc", engine="h5netcdf") as ds:
         assert ds["crank_angle"].attrs["units"] == "rad"
