@@ -269,3 +269,29 @@ def test_both_friction_models_side_by_side_reproduce_the_same_measured_history(
             th["wear_power_W"] / ls["wear_power_W"], rel=1e-9
         )
         assert summary["speeds"][f"{n}"]["gamma"] == ls["gamma"]
+
+
+def test_thesis_law_with_feedback_gives_the_reason_not_inf(tmp_path, capsys):
+    """wear_law = "thesis" fed back: the flattened crown lifts the film to lambda_h and the wear
+    stops; the run says where and why, with numbers, instead of an infinite life."""
+    text = CASE.read_text().replace('wear_law = "continuous"', 'wear_law = "thesis"')
+    lines = [
+        f"crank_angle_step = {math.radians(2.0)!r}" if line.startswith("crank_angle_step") else line
+        for line in text.splitlines()
+    ]
+    path = tmp_path / "thesis.toml"
+    path.write_text("\n".join(lines) + "\n")
+    out = tmp_path / "out"
+    assert main(["run", str(path), "-o", str(out)]) == 0
+    printed = capsys.readouterr().out
+    summary = json.loads((out / "summary.json").read_text())
+    assert "inf" not in printed.split()
+    for n in PEAKS:
+        fb = summary["speeds"][f"{n}"]["feedback"]
+        assert fb["life_hours"] is None and fb["wear_law"] == "thesis"
+        why = fb["life_not_reached"]
+        # the wear stalls where the worn face's minimum film reaches lambda_h sigma
+        assert 1.0 <= why["film_margin"] < 1.01
+        assert 0.0 < why["saturation_depth"] < 14e-6  # inside the crown
+        assert why["floor_rate_life_hours"] is None  # the thesis's law has no floor
+        assert f"{n} rpm no life: wear stalls at depth [um]" in printed
