@@ -100,20 +100,26 @@ class WearFeedback:
         return out
 
     def _why(self, s: SpeedFeedback) -> dict:
-        """Why the limit is not reached: where the wear stops, film margin, floor-rate life."""
+        """Why the limit is not reached, in numbers.
+
+        Depth after the hours (where the wear stalls, for a law without a floor), film margin
+        lambda_min/lambda_h of the worn face, and the life at the floor rate.
+        """
         h = s.history
         floor = self.floor_share * s.steady_rate_new if self.wear_law == "continuous" else 0.0
         margin = float(s.worn.film_parameter.min()) / self.lambda_hydrodynamic
         depth = float(h.depth[-1])
         return {
             "reason": (
-                f"the wear stalls at a crown-tip depth of {depth * 1e6:.3g} um (worn width "
-                f"{h.worn_width[-1] * 1e6:.3g} um): the worn face's minimum film is "
-                f"{margin:.3g} x the wear-free film lambda_h sigma"
+                f"after {self.hours:g} h the crown tip is worn {depth * 1e6:.3g} um (worn width "
+                f"{h.worn_width[-1] * 1e6:.3g} um) and the worn face's minimum film is "
+                f"{margin:.3g} x the wear-free film lambda_h sigma; "
                 + (
-                    ""
+                    f"the limit lies beyond wear.max_hours (at the floor rate alone "
+                    f"{self.limit / floor / SECONDS_PER_HOUR:.3g} h)"
                     if floor > 0.0
-                    else "; the law has no film-independent floor, so no finite life"
+                    else "the wear stalls there and the law has no film-independent floor, "
+                    "so there is no finite life"
                 )
             ),
             "saturation_depth": depth,
