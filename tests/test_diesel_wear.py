@@ -35,22 +35,22 @@ def test_table4_averages_and_the_seeds_band_statements():
     assert avg["gamma"]["mean"] == pytest.approx(2.71e-16, rel=0.01)
     # its errors lie between 0.9 and 1 population standard deviation
     for name in ("alpha", "beta", "gamma"):
-        ratio = avg[name]["seed_error"] / avg[name]["std_population"]
+        ratio = avg[name]["thesis_error"] / avg[name]["std_population"]
         assert 0.85 < ratio < 1.0
     # "all alpha and gamma within the error band except at 2100 rpm; beta out at 1500, 1800"
-    assert avg["alpha"]["inside_seed_band"] == {
+    assert avg["alpha"]["inside_thesis_band"] == {
         "1200": True,
         "1500": True,
         "1800": True,
         "2100": False,
     }
-    assert avg["beta"]["inside_seed_band"] == {
+    assert avg["beta"]["inside_thesis_band"] == {
         "1200": True,
         "1500": False,
         "1800": False,
         "2100": True,
     }
-    assert avg["gamma"]["inside_seed_band"]["2100"] is False
+    assert avg["gamma"]["inside_thesis_band"]["2100"] is False
     # gamma at 1200 rpm (1.3) sits on the band's edge 2.71 - 1.4 = 1.31: inside to rounding
     assert abs(TABLE4[1200].gamma - (2.71e-16 - 1.4e-16)) < 0.02e-16
 
@@ -58,7 +58,7 @@ def test_table4_averages_and_the_seeds_band_statements():
 def test_wear_block_with_synthetic_cycles(cycles):
     wear = diesel_wear(cycles, hours=400.0, limit=0.1e-3, samples=2000)
     s = wear.summary
-    assert s["coefficient_source"] == "seed 2 Table 4"
+    assert s["coefficient_source"] == "Table 4 of the thesis"
     assert s["coefficient_mode"] == "average"
     for n in PEAKS:
         block = s["speeds"][f"{n}"]
@@ -185,12 +185,21 @@ def test_case_run_has_the_wear_outputs(coarse_case, tmp_path, capsys):
         assert abs(s["peak_pressure_error_pct"]) < 0.5 and abs(s["imep_error_pct"]) < 0.5
     for n in PEAKS:  # the terminal table shows each speed's wear and life
         s = summary["speeds"][f"{n}"]
-        assert f"{n} rpm worn width after 500 h [um]" in printed
-        assert f"{n} rpm life to 0.1 mm worn width [h]" in printed
+        assert f"{n} rpm worn width after 500 h, new face [um]" in printed
+        assert f"{n} rpm life to 0.1 mm worn width, new face [h]" in printed
         assert f"{s['wear_after_hours']['worn_width'] * 1e6:.6g}" in printed
         assert f"{s['life_hours']:.6g}" in printed
+    assert "Yang" not in printed and "seed" not in printed.lower()
+    for n in PEAKS:  # model form: the other coefficient mode beside the calibration interval
+        s = summary["speeds"][f"{n}"]
+        mf = s["model_form"]
+        widths = mf["coefficients"]
+        assert widths["average"] == s["wear_after_hours"]["worn_width"]
+        assert mf["factor"] == pytest.approx(max(widths.values()) / min(widths.values()))
+        lo, hi = mf["worn_width_range"]
+        assert lo < min(widths.values()) and hi > max(widths.values())
     assert summary["wear"]["hours"] == 500.0
-    assert summary["wear"]["coefficient_table"]["average"]["alpha"]["seed_error"] == 5.7e-16
+    assert summary["wear"]["coefficient_table"]["average"]["alpha"]["thesis_error"] == 5.7e-16
     for n in PEAKS:
         s = summary["speeds"][f"{n}"]
         assert s["alpha"] == TABLE4_AVERAGE["alpha"][0] and s["gamma"] == 2.71e-16
@@ -260,3 +269,29 @@ def test_both_friction_models_side_by_side_reproduce_the_same_measured_history(
             th["wear_power_W"] / ls["wear_power_W"], rel=1e-9
         )
         assert summary["speeds"][f"{n}"]["gamma"] == ls["gamma"]
+
+
+def test_thesis_law_with_feedback_gives_the_reason_not_inf(tmp_path, capsys):
+    """wear_law = "thesis" fed back: the flattened crown lifts the film to lambda_h and the wear
+    stops; the run says where and why, with numbers, instead of an infinite life."""
+    text = CASE.read_text().replace('wear_law = "continuous"', 'wear_law = "thesis"')
+    lines = [
+        f"crank_angle_step = {math.radians(2.0)!r}" if line.startswith("crank_angle_step") else line
+        for line in text.splitlines()
+    ]
+    path = tmp_path / "thesis.toml"
+    path.write_text("\n".join(lines) + "\n")
+    out = tmp_path / "out"
+    assert main(["run", str(path), "-o", str(out)]) == 0
+    printed = capsys.readouterr().out
+    summary = json.loads((out / "summary.json").read_text())
+    assert "inf" not in printed.split()
+    for n in PEAKS:
+        fb = summary["speeds"][f"{n}"]["feedback"]
+        assert fb["life_hours"] is None and fb["wear_law"] == "thesis"
+        why = fb["life_not_reached"]
+        # the wear stalls where the worn face's minimum film reaches lambda_h sigma
+        assert 1.0 <= why["film_margin"] < 1.01
+        assert 0.0 < why["saturation_depth"] < 14e-6  # inside the crown
+        assert why["floor_rate_life_hours"] is None  # the thesis's law has no floor
+        assert f"{n} rpm no life: wear stalls at depth [um]" in printed

@@ -51,7 +51,7 @@ from wearlife.tribology.mixed_friction import (
 from wearlife.tribology.ring_film import RingFace
 from wearlife.tribology.viscosity import vogel_oil
 from wearlife.wear.fire_ring import DieselWear, wear_from_case
-from wearlife.wear.fire_ring_feedback import wear_feedback
+from wearlife.wear.fire_ring_feedback import WearFeedback, wear_feedback
 from wearlife.wear.running_in import CycleWearIntegrals, integrals_of_cycle
 
 __all__ = ["KIND", "engine_from_config", "run", "simulate_speeds"]
@@ -146,11 +146,12 @@ def speed_inputs(loaded: LoadedCase, engine: DieselEngine) -> list[dict]:
 
 def simulate_speeds(loaded: LoadedCase) -> tuple[DieselEngine, list[CycleResult]]:
     """The engine and one :class:`CycleResult` per speed of the case."""
-    engine, _, results = _simulate(loaded)
+    engine, _, results = simulate(loaded)
     return engine, results
 
 
-def _simulate(loaded: LoadedCase) -> tuple[DieselEngine, list[dict], list[CycleResult]]:
+def simulate(loaded: LoadedCase) -> tuple[DieselEngine, list[dict], list[CycleResult]]:
+    """The engine, each speed's cylinder-pressure input and its :class:`CycleResult`."""
     cfg: DieselCase = loaded.config
     engine = engine_from_config(cfg)
     inputs = speed_inputs(loaded, engine)
@@ -160,6 +161,42 @@ def _simulate(loaded: LoadedCase) -> tuple[DieselEngine, list[dict], list[CycleR
         for rpm, kw in zip(cfg.engine.speeds_rpm, inputs, strict=True)
     ]
     return engine, inputs, results
+
+
+def ring_wear(
+    loaded: LoadedCase,
+    engine: DieselEngine,
+    inputs: list[dict],
+    results: list[CycleResult],
+    *,
+    uncertainty: bool = True,
+) -> tuple[DieselWear, WearFeedback | None, dict[float, CycleWearIntegrals]]:
+    """Fire-ring wear of the simulated cycles (thesis ch. 5 law, ``[wear]``).
+
+    Returns the no-feedback wear, the feedback wear (None without ``[wear] feedback``) and the
+    thesis-rule friction work of the same cycles, the work Table 4 was calibrated on.
+    """
+    cfg: DieselCase = loaded.config
+    lam_h = cfg.lubrication.lambda_hydrodynamic
+    thesis_work = {
+        r.speed_rpm: integrals_of_cycle(
+            with_friction_model(r, engine, "thesis"), lambda_hydrodynamic=lam_h
+        )
+        for r in results
+    }
+    calibrated_on = None if engine.friction_model == "thesis" else thesis_work
+    wear = wear_from_case(
+        cfg, results, loaded.resolve, calibrated_on=calibrated_on, uncertainty=uncertainty
+    )
+    if not cfg.wear.feedback:
+        return wear, None, thesis_work
+
+    def simulate_worn(i: int, depth: float) -> CycleResult:
+        worn = worn_engine(engine, depth, cfg.wear.gap_flow_depth)
+        step = cfg.simulation.crank_angle_step
+        return simulate_cycle(worn, cfg.engine.speeds_rpm[i], step=step, **inputs[i])
+
+    return wear, wear_feedback(cfg, results, wear, simulate_worn), thesis_work
 
 
 def worn_engine(engine: DieselEngine, depth: float, gap_flow_depth: float) -> DieselEngine:
@@ -297,6 +334,41 @@ def _friction_models(
     return out
 
 
+def _model_form(
+    loaded: LoadedCase,
+    results: list[CycleResult],
+    wear: DieselWear,
+    thesis_work: dict[float, CycleWearIntegrals],
+) -> dict[str, dict]:
+    """Model-form spread of the new-face worn width beside the calibration uncertainty.
+
+    The other coefficient mode (``average`` <-> ``per_speed``: Table 4's rows do not agree on
+    one set) is run on the same cycles; per speed the worn width after the hours of both, their
+    factor, and the range that covers both with the calibration block's Monte Carlo 95 %
+    interval (``uncertainty.worn_width.mc_normal_95``) around each.
+    """
+    cfg: DieselCase = loaded.config
+    other = "per_speed" if cfg.wear.coefficients == "average" else "average"
+    alt_cfg = cfg.model_copy(update={"wear": cfg.wear.model_copy(update={"coefficients": other})})
+    calibrated_on = None if cfg.lubrication.friction_model == "thesis" else thesis_work
+    alt = wear_from_case(
+        alt_cfg, results, loaded.resolve, calibrated_on=calibrated_on, uncertainty=False
+    )
+    out = {}
+    for key, block in wear.summary["speeds"].items():
+        own = block["wear_after_hours"]["worn_width"]
+        widths = [own, alt.summary["speeds"][key]["wear_after_hours"]["worn_width"]]
+        lo_rel, hi_rel = (
+            block.get("uncertainty", {}).get("worn_width", {}).get("mc_normal_95", (0.0, 0.0))
+        )
+        out[key] = {
+            "coefficients": {cfg.wear.coefficients: widths[0], other: widths[1]},
+            "factor": max(widths) / min(widths) if min(widths) > 0.0 else None,
+            "worn_width_range": [min(widths) * (1.0 + lo_rel), max(widths) * (1.0 + hi_rel)],
+        }
+    return out
+
+
 def _dataset(results: list[CycleResult]) -> xr.Dataset:
     names = {
         "cylinder_pressure": "cylinder_pressure",
@@ -333,33 +405,18 @@ def _dataset(results: list[CycleResult]) -> xr.Dataset:
 def run(loaded: LoadedCase) -> CaseResult:
     """Run all speeds of a ``diesel`` case."""
     cfg: DieselCase = loaded.config
-    engine, inputs, results = _simulate(loaded)
+    engine, inputs, results = simulate(loaded)
     speeds = {f"{r.speed_rpm:g}": _speed_summary(r, engine, cfg, i) for i, r in enumerate(results)}
     for rpm, out in speeds.items():
         check_solution(rpm, out)
-    lam_h = cfg.lubrication.lambda_hydrodynamic
-    thesis_work = {  # the friction work Table 4 was calibrated on: the seed's rule, same film
-        r.speed_rpm: integrals_of_cycle(
-            with_friction_model(r, engine, "thesis"), lambda_hydrodynamic=lam_h
-        )
-        for r in results
-    }
-    calibrated_on = None if engine.friction_model == "thesis" else thesis_work
-    # fire-ring running-in wear, seed ch. 5
-    wear = wear_from_case(cfg, results, loaded.resolve, calibrated_on=calibrated_on)
+    wear, feedback, thesis_work = ring_wear(loaded, engine, inputs, results)
     for key, block in wear.summary["speeds"].items():
         speeds[key].update(block)
-    feedback = None
-    if cfg.wear.feedback:
-
-        def simulate_worn(i: int, depth: float) -> CycleResult:
-            worn = worn_engine(engine, depth, cfg.wear.gap_flow_depth)
-            step = cfg.simulation.crank_angle_step
-            return simulate_cycle(worn, cfg.engine.speeds_rpm[i], step=step, **inputs[i])
-
-        feedback = wear_feedback(cfg, results, wear, simulate_worn)
+    if feedback is not None:
         for key, block in feedback.summary().items():
             speeds[key]["feedback"] = block
+    for key, block in _model_form(loaded, results, wear, thesis_work).items():
+        speeds[key]["model_form"] = block
     summary = {
         "case": {"kind": KIND, "name": cfg.case.name},
         "engine": {
@@ -372,10 +429,15 @@ def run(loaded: LoadedCase) -> CaseResult:
         "wear": {k: v for k, v in wear.summary.items() if k != "speeds"},
         "friction_models": _friction_models(loaded, engine, results, wear, thesis_work),
         "notes": {
-            "power": "brake_power_kW = BMEP V_D N/120 (four stroke, N rev/min). Seed Table 3's "
-            "power is reproduced by brake_power_table3_convention_kW, which uses its N_max "
-            "column = pi N/120 in place of N/60: a factor pi/2 = 1.571 above the four-stroke "
-            "relation.",
+            "power": "brake_power_kW = BMEP V_D N/120 (four stroke, N rev/min) is the brake "
+            "power. Validation record: the thesis's Table 3 prints reference_power_kW, which "
+            "brake_power_table3_convention_kW reproduces with its N_max column = pi N/120 in "
+            "place of N/60 (31.4 'rev/s' at 1200 rpm): a factor pi/2 = 1.571 above the "
+            "four-stroke relation.",
+            "life": "speeds.<rpm>.feedback.life_hours (with [wear] feedback) else "
+            "speeds.<rpm>.life_hours is the life to wear.worn_width_limit; "
+            "speeds.<rpm>.wear_after_hours is the new face without feedback, the thesis's "
+            "calibration history; a life_not_reached block says why where there is no life.",
             "blowby": "blowby_g_per_s: mean mass flow through the oil-ring gap into the "
             "crankcase, one cylinder; blowby_engine_g_per_s: all cylinders",
         },
@@ -411,13 +473,20 @@ def run(loaded: LoadedCase) -> CaseResult:
 
 
 def _table(speeds: dict[str, dict], cfg: DieselCase) -> list[tuple[str, float, float | None]]:
-    """Rows for the CLI: per speed pressures and power beside seed Table 3, and ring wear.
+    """Rows for the CLI: per speed pressures beside Table 3's targets, power, and ring wear.
 
-    The wear rows are the worn width after the stated hours and the life to the worn-width
-    limit (inf where the limit is not reached within ``wear.max_hours``).
+    Per speed one brake power (four stroke, BMEP V_D N/120; Table 3's printed value and its
+    convention are in the summary's validation record) and one life: the row named "life"
+    (with ``[wear] feedback`` the worn face fed back, else the new face). The worn width after
+    the stated hours is of the same model; "new face (calibration)" is the calibration
+    history (the thesis's law on the new ring, no feedback). Where the limit is not reached,
+    no life row but the reason in numbers: crown-tip depth where the wear stalls, film margin
+    lambda_min/lambda_h and the life at the floor rate (where the law has a floor).
     """
     pr = cfg.pressure
-    hours, limit_mm = cfg.wear.hours, cfg.wear.worn_width_limit * 1e3
+    w = cfg.wear
+    hours, limit_mm = w.hours, w.worn_width_limit * 1e3
+    model = "worn face" if w.feedback else "new face"
     rows: list[tuple[str, float, float | None]] = []
     for i, (rpm, out) in enumerate(speeds.items()):
         peak = None if pr.peak_pressure is None else pr.peak_pressure[i] / 1e3
@@ -425,36 +494,54 @@ def _table(speeds: dict[str, dict], cfg: DieselCase) -> list[tuple[str, float, f
         rows += [
             (f"{rpm} rpm peak pressure [kPa]", out["peak_pressure_kPa"], peak),
             (f"{rpm} rpm IMEP [kPa]", out["imep_kPa"], imep),
-            (
-                f"{rpm} rpm brake power, Table 3 convention [kW]",
-                out["brake_power_table3_convention_kW"],
-                out.get("reference_power_kW"),
-            ),
             (f"{rpm} rpm brake power, four-stroke [kW]", out["brake_power_kW"], None),
             (f"{rpm} rpm friction power [W]", out["friction_power_W"], None),
-            (
-                f"{rpm} rpm worn width after {hours:g} h [um]",
-                out["wear_after_hours"]["worn_width"] * 1e6,
-                None,
-            ),
-            (
-                f"{rpm} rpm life to {limit_mm:g} mm worn width [h]",
-                math.inf if out["life_hours"] is None else out["life_hours"],
-                None,
-            ),
         ]
         fb = out.get("feedback")
+        life = out["life_hours"] if fb is None else fb["life_hours"]
+        width = (
+            out["wear_after_hours"]["worn_width"] if fb is None else fb["worn_width_after_hours"]
+        )
+        if life is not None:
+            rows.append((f"{rpm} rpm life to {limit_mm:g} mm worn width, {model} [h]", life, None))
+        else:
+            if fb is None:
+                rows.append(
+                    (
+                        f"{rpm} rpm no life: steady rate [nm/h]",
+                        out["life_not_reached"]["steady_rate_m_per_h"] * 1e9,
+                        None,
+                    )
+                )
+            else:
+                why = fb["life_not_reached"]
+                rows += [
+                    (
+                        f"{rpm} rpm no life: wear stalls at depth [um]",
+                        why["saturation_depth"] * 1e6,
+                        None,
+                    ),
+                    (
+                        f"{rpm} rpm no life: film margin lambda_min/lambda_h",
+                        why["film_margin"],
+                        None,
+                    ),
+                ]
+                if why["floor_rate_life_hours"] is not None:
+                    rows.append(
+                        (
+                            f"{rpm} rpm life at the floor rate [h]",
+                            why["floor_rate_life_hours"],
+                            None,
+                        )
+                    )
+        rows.append((f"{rpm} rpm worn width after {hours:g} h, {model} [um]", width * 1e6, None))
         if fb is not None:
-            rows += [
+            rows.append(
                 (
-                    f"{rpm} rpm worn width after {hours:g} h, profile feedback [um]",
-                    fb["worn_width_after_hours"] * 1e6,
+                    f"{rpm} rpm worn width after {hours:g} h, new face (calibration) [um]",
+                    out["wear_after_hours"]["worn_width"] * 1e6,
                     None,
-                ),
-                (
-                    f"{rpm} rpm life to {limit_mm:g} mm, profile feedback [h]",
-                    math.inf if fb["life_hours"] is None else fb["life_hours"],
-                    None,
-                ),
-            ]
+                )
+            )
     return rows
