@@ -4,7 +4,7 @@
 condition                                               status  line
 ======================================================  ======  ================================
 :class:`~wearlife.errors.WearlifeError` (bad input)     2       ``error: <field> = <value>: ...``
-usage error of the command line (click)                 2       click's own message, one line
+usage error of the command line (typer/click)           2       ``error: <message>``, one line
 ``OSError`` (file unreadable/unwritable, scheduler      2       ``error: <file>: <reason>``
 unreachable, time-out)
 ``ImportError`` of an optional extra                    2       ``error: needs <module>: pip ...``
@@ -23,6 +23,9 @@ INTERRUPTED = 130
 
 #: The global option that shows tracebacks; accepted anywhere on the command line.
 DEBUG_FLAG = "--debug"
+
+#: Options of ``wearlife`` itself, accepted before the command only (``--debug`` anywhere).
+GLOBAL_OPTIONS = frozenset({"--verbose", "-v", "--version"})
 
 #: Top-level module of an optional dependency -> the wearlife extra that installs it.
 EXTRAS = {
@@ -43,19 +46,18 @@ def one_line(text: str) -> str:
 
 def classify(exc: BaseException) -> tuple[int, str]:
     """Exit status and the one-line message for ``exc`` (see the module table)."""
-    import click
-
     from wearlife.errors import WearlifeError
 
-    if isinstance(exc, KeyboardInterrupt | click.exceptions.Abort):
+    usage_errors, aborts = _framework_exceptions()
+    if isinstance(exc, (KeyboardInterrupt, *aborts)):
         return INTERRUPTED, "interrupted"
     if isinstance(exc, SystemExit):
         code = exc.code
         return (code if isinstance(code, int) else (0 if code is None else 1)), ""
     if isinstance(exc, WearlifeError):
         return 2, f"error: {exc}"
-    if isinstance(exc, click.exceptions.ClickException):
-        return exc.exit_code, f"error: {exc.format_message()}"
+    if isinstance(exc, usage_errors):
+        return 2, f"error: {_usage_message(exc)}"
     if isinstance(exc, ImportError):
         return 2, f"error: {_missing_extra(exc)}"
     if isinstance(exc, MemoryError):
@@ -70,6 +72,38 @@ def classify(exc: BaseException) -> tuple[int, str]:
         f"internal error: {type(exc).__name__}: {exc}{where} "
         "(a fault of wearlife, not of the input; rerun with --debug for the traceback)"
     )
+
+
+def _framework_exceptions() -> tuple[tuple[type[BaseException], ...], ...]:
+    """(usage-error bases, abort classes) of the command-line framework that is loaded.
+
+    typer >= 0.29 raises its own bundled copy of click's exceptions (bases
+    ``typer.exceptions.TyperException`` and ``typer.exceptions.Abort``); older typer and
+    plain click raise ``click.exceptions.ClickException`` and ``click.exceptions.Abort``.
+    A module that is not imported raised nothing, so only loaded ones are consulted.
+    """
+    usage: list[type[BaseException]] = []
+    aborts: list[type[BaseException]] = []
+    typer_exceptions = sys.modules.get("typer.exceptions")
+    if typer_exceptions is not None:
+        usage.append(typer_exceptions.TyperException)
+        aborts.append(typer_exceptions.Abort)
+    click_exceptions = sys.modules.get("click.exceptions")
+    if click_exceptions is not None:
+        usage.append(click_exceptions.ClickException)
+        aborts.append(click_exceptions.Abort)
+    return tuple(usage), tuple(aborts)
+
+
+def _usage_message(exc: BaseException) -> str:
+    """The framework's message; a global option after the command says where it belongs."""
+    option = getattr(exc, "option_name", None)
+    if option in GLOBAL_OPTIONS:
+        return (
+            f"{option} is an option of wearlife itself, not of the command: "
+            f"put it before the command (wearlife {option} COMMAND ...)"
+        )
+    return exc.format_message()  # type: ignore[attr-defined]
 
 
 def report(exc: BaseException) -> int:
