@@ -13,12 +13,10 @@ global: logging gets a ``NullHandler`` only, and no plotting back-end is selecte
 
 import importlib
 import logging
-from importlib.metadata import PackageNotFoundError, version
 
-try:
-    __version__ = version("wearlife")
-except PackageNotFoundError:  # pragma: no cover - running from a source tree without install
-    __version__ = "0+unknown"
+#: The package version; pyproject.toml reads it from here (one source, no metadata look-up at
+#: start-up: ``wearlife --version`` stays fast).
+__version__ = "0.1.0"
 
 logging.getLogger(__name__).addHandler(logging.NullHandler())
 

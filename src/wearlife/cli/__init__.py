@@ -6,8 +6,9 @@ a file that cannot be read or written, an unreachable scheduler, a missing optio
 case too large for the machine), 1 for an internal fault ("rerun with --debug"), 130 for Ctrl-C.
 ``--debug``, anywhere on the command line, shows the traceback instead.
 
-The command modules (numpy, xarray, matplotlib ...) are imported inside :func:`main`, so an
-interrupt while they load is handled like any other.
+A command imports only the module that defines it (:mod:`wearlife.cli.commands`), inside
+:func:`main`, so an interrupt while numpy, xarray or matplotlib load is handled like any other,
+and ``--version`` or ``--help`` import none of them.
 """
 
 from __future__ import annotations
@@ -39,21 +40,16 @@ def main(argv: list[str] | None = None) -> int:
 def _invoke(args: list[str]) -> int:
     import typer
 
-    from wearlife.cli import (  # noqa: F401  (commands register on import)
-        calibrate,
-        hydro,
-        hydro_response,
-        life,
-        report,
-        rii,
-        run,
-        sweep,
-        wear,
-    )
+    from wearlife.cli import commands
     from wearlife.cli.app import app
 
+    name = commands.command_name(args) or ""
+    if commands.load(name) or commands.registered(app, name):
+        command_app = app
+    else:  # --help, --version, no command or an unknown one: nothing heavy to import
+        command_app = commands.listing(app)
     try:
-        result = app(args=args, prog_name="wearlife", standalone_mode=False)
+        result = command_app(args=args, prog_name="wearlife", standalone_mode=False)
     except typer.Exit as exc:
         return exc.exit_code
     if result == INTERRUPTED:  # typer returns Ctrl-C in a command as status 130, silently

@@ -8,7 +8,6 @@ import typer
 from rich.console import Console
 
 from wearlife import __version__
-from wearlife.cli import diagnostics
 
 
 @dataclass
@@ -50,6 +49,8 @@ def _root(
     ),
 ) -> None:
     """Wear life of seals and piston rings from the dynamics that wear them (SI units)."""
+    from wearlife.cli import diagnostics  # not needed by --version and --help
+
     state.debug = state.debug or debug
     diagnostics.configure(err_console, verbose=verbose)
     ctx.call_on_close(diagnostics.summarise)
