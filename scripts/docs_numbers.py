@@ -78,13 +78,13 @@ def _entry(value: float, fmt: str) -> dict[str, Any]:
 def _verdicts(prefix: str, values: dict[str, float]) -> dict[str, dict[str, Any]]:
     """``PREFIX.STEM.band``: 1 (text ``ok``) inside the acceptance band of Yang, Hals & Moan's
     Table 1 (:data:`wearlife.published.BANDS`), 0 (text ``**outside**``) outside it."""
-    from wearlife.cases.wec import SEED1_TABLE1
+    from wearlife.cases.wec import PAPER_TABLE1
     from wearlife.published import BANDS
 
     out = {}
     for path, band in BANDS.items():
         stem = TABLE1[path]
-        ok = band.holds(values[path], SEED1_TABLE1[path])
+        ok = band.holds(values[path], PAPER_TABLE1[path])
         out[f"{prefix}.{stem}.band"] = {"value": float(ok), "text": "ok" if ok else "**outside**"}
     return out
 

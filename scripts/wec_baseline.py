@@ -5,7 +5,7 @@ Run: ``PYTHONPATH=src .venv/bin/python scripts/wec_baseline.py [-o tests/data/we
 Runs the bundled ``wec_sphere.toml`` (what ``wearlife demo`` runs) and
 ``examples/wec_linear.toml`` through :func:`wearlife.cases.run_case` and writes their Table 1
 statistics, spectral peaks, sliding speed and life (the summary keys of
-``SEED1_TABLE1``) and the ``wec_linear`` motion statistics to a JSON file. The file written
+``PAPER_TABLE1``) and the ``wec_linear`` motion statistics to a JSON file. The file written
 before the composable-WEC redesign (issue 12) is ``tests/data/wec_baseline.json``;
 ``tests/test_wec_baseline.py`` checks that the redesigned model gives the same figures
 within 0.5 %.

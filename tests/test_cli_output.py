@@ -94,9 +94,9 @@ def test_published_case_is_recognised():
     ],
 )
 def test_band_verdicts(key, value, expected):
-    from wearlife.cases.wec import SEED1_TABLE1
+    from wearlife.cases.wec import PAPER_TABLE1
 
-    assert published.verdict(key, value, SEED1_TABLE1[key]) == expected
+    assert published.verdict(key, value, PAPER_TABLE1[key]) == expected
 
 
 def test_near_zero_quantities_are_compared_absolutely():

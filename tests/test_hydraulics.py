@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from matplotlib.figure import Figure
 
-from seed1 import seed1_pto
+from paper_pto import paper_pto
 from wearlife.errors import InputError, SimulationError
 from wearlife.hydraulics.accumulator import (
     Accumulator,
@@ -123,7 +123,7 @@ def test_seal_friction_limits_and_dissipation():
 
 
 def test_motor_efficiencies_at_rated_point():
-    pto = seed1_pto()
+    pto = paper_pto()
     eta_v, eta_m = pto.motor.efficiencies(16e6, 150.0, OIL.dynamic_viscosity)
     assert 0.9 < eta_v < 1.0
     assert 0.9 < eta_m < 1.0
@@ -135,7 +135,7 @@ def test_closed_chambers_are_the_oil_spring_of_merritt():
     dP = -beta dV / V0 (Merritt, Hydraulic Control Systems, 1967, sec. 3.7), within 1 % for
     a stroke that changes the volume by 1e-4, and the oil force is the oil spring
     -(beta A_A^2 / V_A0 + beta A_B^2 / V_B0) X."""
-    base = seed1_pto()
+    base = paper_pto()
     pto = dataclasses.replace(base, valve=dataclasses.replace(base.valve, cracking_pressure=1e9))
     rig = Body.heave(
         mass=1.0,

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from seed1 import seed1_pto
+from paper_pto import paper_pto
 from surrogate_buoy import hemisphere_surrogate, surrogate_excitation
 from wearlife.errors import InputError, SimulationError
 from wearlife.hydraulics.accumulator import gas_pressure
@@ -54,7 +54,7 @@ def simulate_prescribed(pto, *, amplitude, omega, **kw):
 @pytest.fixture(scope="module")
 def prescribed():
     return simulate_prescribed(
-        seed1_pto(), amplitude=0.5, omega=0.6, duration=60.0, dt=0.01, output_dt=0.01
+        paper_pto(), amplitude=0.5, omega=0.6, duration=60.0, dt=0.01, output_dt=0.01
     )
 
 
@@ -66,7 +66,7 @@ def sea():
 def _run(sea, *, latching=None, dt=0.01, tighten=1.0, duration=DURATION):
     return simulate_wec(
         hemisphere_surrogate(),
-        seed1_pto().tightened(tighten),
+        paper_pto().tightened(tighten),
         sea,
         duration=duration,
         dt=dt,
@@ -110,7 +110,7 @@ def test_coupled_energy_balance(runs, latched):
 
 
 def test_orifice_valve_model_runs_with_closed_energy_budget(sea):
-    base = seed1_pto()
+    base = paper_pto()
     pto = dataclasses.replace(base, valve=dataclasses.replace(base.valve, model="orifice"))
     r = simulate_wec(hemisphere_surrogate(), pto, sea, duration=100.0, dt=0.01, output_dt=0.05)
     assert abs(r.energy_balance()["relative_residual"]) < 0.01
@@ -120,7 +120,7 @@ def test_orifice_valve_model_runs_with_closed_energy_budget(sea):
 def test_high_pressure_accumulator_follows_isentrope_of_integrated_inflow(prescribed):
     """HP pressure vs eq. 15 with the inflow integrated from the recorded valve/motor flows."""
     r = prescribed
-    pto = seed1_pto()
+    pto = paper_pto()
     q_in = r.output("pto.flow_ah") + r.output("pto.flow_bh") - r.output("pto.flow_motor")
     inflow = np.concatenate([[0.0], np.cumsum(0.5 * np.diff(r.time) * (q_in[1:] + q_in[:-1]))])
     hp = pto.high_pressure
@@ -186,7 +186,7 @@ def test_force_rule_limits(sea, runs):
 
 def test_stroke_overrun_raises_simulation_error(sea):
     short = dataclasses.replace(
-        seed1_pto(),
+        paper_pto(),
         cylinder=Cylinder(piston_area=4.07e-3, rod_area=1.02e-3, stroke=0.6, dead_volume=1e-4),
     )
     with pytest.raises(SimulationError, match=r"t = .* s .*position="):
@@ -197,7 +197,7 @@ def test_chunked_run_with_progress_matches_single_call(sea, runs):
     seen = []
     r = simulate_wec(
         hemisphere_surrogate(),
-        seed1_pto(),
+        paper_pto(),
         sea,
         duration=DURATION,
         dt=0.01,
@@ -224,7 +224,7 @@ def test_core_agrees_with_independent_stiff_integrator(sea):
 
     duration = 20.0
     machine = WecMachine(
-        body=hemisphere_surrogate(), components=(HydraulicPTO(pto=seed1_pto()),), excitation=sea
+        body=hemisphere_surrogate(), components=(HydraulicPTO(pto=paper_pto()),), excitation=sea
     )
     a = assemble(machine, duration=duration)
     aux = np.empty(a.layout.n_outputs)
@@ -253,7 +253,7 @@ def dragged(sea):
     drag = 0.5 * 1025.0 * 1.0 * np.pi * 25.0
     return drag, simulate_wec(
         hemisphere_surrogate(),
-        seed1_pto(),
+        paper_pto(),
         sea,
         drag=drag,
         duration=DURATION,

@@ -7,7 +7,7 @@ from importlib.resources import as_file, files
 import numpy as np
 import pytest
 
-from seed1 import seed1_pto
+from paper_pto import paper_pto
 from wearlife.hydro.load import load_hydrodynamics
 from wearlife.waves.sea import regular_sea
 from wearlife.wec.hydraulic_pto import HydraulicPTO
@@ -37,8 +37,8 @@ def _run(rm3, dofs, pto, *, height=0.3, period=8.0, duration=64.0, dt=0.01):
 def test_to_fixed_reference_equals_hydraulic_pto(rm3):
     """``other = None``: the same run as HydraulicPTO on the float alone."""
     one = ["float__Heave"]
-    a = _run(rm3, one, RelativeHydraulicPTO(pto=seed1_pto(), dof=one[0]), duration=32.0)
-    b = _run(rm3, one, HydraulicPTO(pto=seed1_pto(), dof=one[0]), duration=32.0)
+    a = _run(rm3, one, RelativeHydraulicPTO(pto=paper_pto(), dof=one[0]), duration=32.0)
+    b = _run(rm3, one, HydraulicPTO(pto=paper_pto(), dof=one[0]), duration=32.0)
     np.testing.assert_allclose(a.position, b.position, rtol=0, atol=1e-12)
     np.testing.assert_allclose(a.output("pto.pressure_a"), b.output("pto.pressure_a"), rtol=1e-12)
 
@@ -49,7 +49,7 @@ def test_between_bodies_energy_and_oil(rm3):
     The spar takes the reaction: its force is minus the float's (Newton's third law), and
     the seal slides at the relative velocity.
     """
-    r = _run(rm3, DOFS, RelativeHydraulicPTO(pto=seed1_pto(), dof=DOFS[0], other=DOFS[1]))
+    r = _run(rm3, DOFS, RelativeHydraulicPTO(pto=paper_pto(), dof=DOFS[0], other=DOFS[1]))
     budget = r.energy_balance()
     assert abs(budget["relative_residual"]) < 0.01
     assert budget["generator"] > 0.0

@@ -85,9 +85,9 @@ VARIABLE_ATTRIBUTES: dict[str, tuple[str, str]] = {
     "memory_fit_real": ("kg s-1", "Re of the state-space radiation transfer function"),
     "memory_fit_imag": ("kg s-1", "Im of the state-space radiation transfer function"),
     "lag": ("s", "time lag of the retardation function"),
-    "retardation": ("kg s-2", "retardation function K(t), seed 1 eq. 2"),
+    "retardation": ("kg s-2", "retardation function K(t), Yang, Hals & Moan eq. 2"),
     "retardation_fit": ("kg s-2", "impulse response of the state-space radiation model"),
-    # long-term sweep (issue 6)
+    # long-term sweep
     "sea_state": ("1", "index of the sea state in the scatter diagram"),
     "significant_wave_height": ("m", "significant wave height Hs"),
     "wave_period": ("s", "characteristic wave period (kind in the attribute period_kind)"),

@@ -1,4 +1,4 @@
-"""Sample statistics of response records (Table 1 of seed 1 uses these moments)."""
+"""Sample statistics of response records (Table 1 of Yang, Hals & Moan uses these moments)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The ``diesel`` case: the fire ring over one engine cycle at each speed (seed 2 chs. 3-4).
+"""The ``diesel`` case: the fire ring over one engine cycle at each speed (MSU thesis chs. 3-4).
 
 Per speed: cylinder pressure (Wiebe fit to peak pressure and IMEP, or a measured trace), BMEP
 and brake power, periodic ring-pack gas flow and blow-by, fire-ring groove motion, oil film and

@@ -9,7 +9,7 @@ A heaving buoy with the PTO piston rigidly tied to it, linear in the frequency d
 
 (the long-wave Froude-Krylov force of a body of effective depth :math:`d`; :math:`d = 0` is a
 buoy that follows the surface at long periods), or with ``buoy.radius`` the frequency-dependent
-coefficients of seed 1's hemisphere (:func:`heave_rao`), which makes the model a
+coefficients of Yang, Hals & Moan's hemisphere (:func:`heave_rao`), which makes the model a
 frequency-domain cross-check of the time-domain ``wec_linear`` case. For the
 Pierson-Moskowitz spectrum :math:`S(\\omega)` of the sea state on ``n_omega`` harmonics the velocity
 variance is
@@ -19,12 +19,12 @@ variance is
 and, the response being Gaussian, the mean sliding speed is
 :math:`E|v| = \\sigma_v\\sqrt{2/\\pi}` (method ``spectral``). Method ``realisation`` instead
 synthesises a seeded random-phase record and takes :math:`E[s]\\,\\nu` from its turning points
-(seed 1 eq. 20, :func:`wearlife.wear.cycles.sliding_statistics`), like the WEC case will.
+(Yang, Hals & Moan eq. 20, :func:`wearlife.wear.cycles.sliding_statistics`), like the WEC case will.
 
 Seal: sealed pressure :math:`P = E|F_{pto}|/A_{piston} = B_{pto} E|v| / A_{piston}`, contact
 pressure :math:`p = p_{pre} + c\\,P`, wear rate :math:`K p v` (eq. 21).
 
-The model ignores the latching, check valves and non-Gaussian motion of seed 1's PTO (the
+The model ignores the latching, check valves and non-Gaussian motion of Yang, Hals & Moan's PTO (the
 ``wec`` case has them); it is a cheap state model for sweeps and a linear reference.
 """
 

@@ -1,4 +1,4 @@
-"""The ``wec`` case: seed 1's full WEC — hemisphere buoy + hydraulic PTO + seal wear life.
+"""The ``wec`` case: the WEC of Yang, Hals & Moan: hemisphere, hydraulic PTO, seal wear life.
 
 sea state -> random-phase harmonics -> excitation force (shipped hemisphere table) ->
 Cummins body (state-space radiation) + the hydraulic PTO, drag and latching components on
@@ -59,7 +59,7 @@ from wearlife.wec.model import Excitation, WecMachine, WecResult, simulate
 
 __all__ = [
     "KIND",
-    "SEED1_TABLE1",
+    "PAPER_TABLE1",
     "WecModel",
     "WecRun",
     "analyse_wear",
@@ -72,8 +72,8 @@ __all__ = [
     "state_model",
 ]
 
-#: Seed 1 Table 1 (statistics over 200-1400 s) and its life result, keyed by summary path.
-SEED1_TABLE1 = {
+#: Yang, Hals & Moan Table 1 (statistics over 200-1400 s) and their life, keyed by summary path.
+PAPER_TABLE1 = {
     "statistics.normal_force.mean": 4737.0,
     "statistics.normal_force.std": 20.61,
     "statistics.normal_force.cov": 0.0044,
@@ -250,7 +250,8 @@ def mean_sealed_pressure(cfg: WecCase, sea_cfg: SeaStateSection, sim: WecResult)
     r"""Mean sealed pressure :math:`P` of the seal over the statistics window [Pa].
 
     The normal force is :math:`N = F_{pre} + k_p\,\Delta p \tanh(\Delta p/\delta_p)`
-    (seed 1 after eq. 10, :func:`wearlife.tribology.seal_friction.seal_normal_force`) with
+    (Yang, Hals & Moan after eq. 10,
+    :func:`wearlife.tribology.seal_friction.seal_normal_force`) with
     :math:`\Delta p = p_A - p_B`, so with :math:`P = E[\Delta p\tanh(\Delta p/\delta_p)]`
     the mean contact pressure is exactly :math:`p = F_{pre}/A_{con} + (k_p/A_{con})\,P`,
     i.e. the ``p_pre + c P`` of the probabilistic life with :math:`p_{pre} = F_{pre}/A_{con}`
@@ -270,7 +271,8 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecCase) -> StateResult:
     r"""Per-sea-state model of long-term sweeps: the full WEC run in one sea state.
 
     Returns the mean sliding speed :math:`E[s]\,\nu`, the mean contact pressure, the wear rate
-    :math:`K p v` (seed 1 eq. 21) and the mean sealed pressure (:func:`mean_sealed_pressure`) of
+    :math:`K p v` (Yang, Hals & Moan eq. 21) and the mean sealed pressure
+    (:func:`mean_sealed_pressure`) of
     the statistics window, exactly as ``wearlife run`` computes them for that sea state, with
     the state's ``[control]`` settings in the extras (``control.*``). With ``[end_stops]`` the
     extras also hold the end-stop contacts of the whole record
@@ -374,8 +376,8 @@ def run(loaded: LoadedCase) -> CaseResult:
             )
         },
     }
-    summary["seed1_comparison"] = {
-        key: {"wearlife": _lookup(summary, key), "seed1": ref} for key, ref in SEED1_TABLE1.items()
+    summary["paper_comparison"] = {
+        key: {"wearlife": _lookup(summary, key), "paper": ref} for key, ref in PAPER_TABLE1.items()
     }
     timeseries = annotate(
         xr.Dataset(
@@ -423,7 +425,7 @@ def run(loaded: LoadedCase) -> CaseResult:
         **wear.figures(),
     }
     table = [
-        (key, pair["wearlife"], pair["seed1"]) for key, pair in summary["seed1_comparison"].items()
+        (key, pair["wearlife"], pair["paper"]) for key, pair in summary["paper_comparison"].items()
     ]
     return CaseResult(
         summary=summary,

@@ -1,4 +1,4 @@
-"""The ``wec_linear`` case: seed 1's hemisphere buoy in an irregular sea with a linear PTO.
+"""The ``wec_linear`` case: the hemisphere of Yang, Hals & Moan, irregular sea, linear PTO.
 
 sea state -> harmonics (random phases) -> excitation force (shipped hemisphere table) ->
 Cummins body with state-space radiation and the :class:`~wearlife.wec.forces.LinearPTO`
@@ -49,7 +49,7 @@ def run(loaded: LoadedCase) -> CaseResult:
     body = Body.heave_from_fit(mass=mass, coeffs=coeffs, rad=rad)
     edt = cfg.solver.excitation_dt or cfg.solver.dt
     grid = np.arange(round(sea_cfg.duration / edt) + 2) * edt
-    # no PTO geometry here: the stroke is seed 1's 6 m (Yang, Hals & Moan)
+    # no PTO geometry here: the stroke is Yang, Hals & Moan's 6 m (Yang, Hals & Moan)
     stops = end_stops_of(cfg.end_stops, half_stroke=3.0)
     machine = WecMachine(
         body=body,

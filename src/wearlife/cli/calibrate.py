@@ -1,4 +1,4 @@
-"""``wearlife calibrate``: running-in coefficients from a wear-rate history (seed 2 eqs. 5.18-5.23).
+"""``wearlife calibrate``: running-in coefficients from a wear history (MSU thesis eqs. 5.18-5.23).
 
 The cycle enters through two numbers of the simulated cycle at the history's speed (in the
 diesel case's ``summary.json``: ``speeds.<rpm>.cycle.mean_wear_power`` and

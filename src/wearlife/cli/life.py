@@ -1,4 +1,4 @@
-"""``wearlife life``: time to the wear limit from K, p, v and Delta h (seed 1 eq. 24)."""
+"""``wearlife life``: time to the wear limit from K, p, v and Delta h (Yang, Hals & Moan eq. 24)."""
 
 from __future__ import annotations
 

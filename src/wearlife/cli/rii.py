@@ -1,4 +1,4 @@
-"""``wearlife rii ...``: radioactive-ion-implantation measurement calculator (seed 2, app. A).
+"""``wearlife rii ...``: radioactive-ion-implantation measurement calculator (MSU thesis, app. A).
 
 Activities are given in µCi at this boundary (option names end in ``-uci``) and converted to
 becquerel once; everything else is SI (seconds, metres) or a fraction.

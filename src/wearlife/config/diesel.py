@@ -1,6 +1,6 @@
 """Schema of the ``diesel`` case: the fire ring of a Diesel over one cycle at several speeds.
 
-All values SI (temperatures in K, angles in rad, pressures absolute in Pa). Seed 2 Table 1
+All values SI (temperatures in K, angles in rad, pressures absolute in Pa). The MSU thesis Table 1
 gives several quantities in mm, mm^2, mm^3 and degC; the bundled ``examples/diesel_12l.toml``
 carries them converted, with the source of each.
 """
@@ -116,7 +116,7 @@ class FireRingSection(Model):
 class LubricationSection(Model):
     """``[lubrication]``: oil, liner roughness and the mixed-friction law."""
 
-    oil: str = Field("SAE30", description="SAE grade of seed 2 Table 2 (Vogel constants)")
+    oil: str = Field("SAE30", description="SAE grade of the MSU thesis Table 2 (Vogel constants)")
     bore_roughness: PositiveFloat = Field(description="liner RMS roughness [m]")
     boundary_friction_coefficient: PositiveFloat = Field(0.1, description="f_b [-]")
     lambda_boundary: PositiveFloat = Field(1.0, description="boundary below this h/sigma [-]")
@@ -125,7 +125,7 @@ class LubricationSection(Model):
     asperity_modulus: PositiveFloat | None = Field(
         None, description="composite modulus E' of the Greenwood-Tripp contact [Pa]"
     )
-    # -- friction law of the ring (issue 16; tribology.mixed_friction) --
+    # -- friction law of the ring (tribology.mixed_friction) --
     friction_model: Literal["thesis", "load_sharing"] = Field(
         "thesis",
         description="thesis: f_b on the whole radial load, blended in lambda (seed eq. 4.26); "
@@ -142,7 +142,8 @@ class LubricationSection(Model):
 class FilmSection(Model):
     """``[film]``: the fire-ring oil film's cavitation model, oil supply and temperature.
 
-    Defaults reproduce seed 2: half-Sommerfeld rupture, fully flooded inlet, viscosity at the
+    Defaults reproduce the MSU thesis: half-Sommerfeld rupture, fully flooded inlet, viscosity at
+    the
     liner temperature (``[temperatures]`` liner profile along the stroke).
     """
 
@@ -184,7 +185,7 @@ class ReferenceSection(Model):
     """``[reference]``: published numbers the summary is compared with (optional)."""
 
     power: list[PositiveFloat] | None = Field(
-        None, description="published power per speed (seed 2 Table 3) [W]"
+        None, description="published power per speed (MSU thesis Table 3) [W]"
     )
 
 

@@ -16,7 +16,7 @@ whole case shows, before any work:
   interpolation of the excitation below 1 % of a period (interpolation error (pi/20)^2 / 2 =
   1.2 % of the amplitude); ten samples per period locate the turning points of the motion
   within 1/20 of a period. A step longer than the wave period gives numbers with no meaning
-  (issue 18: life 59 619 h instead of 3718 h at dt = 20 s);
+  (life 59 619 h instead of 3718 h at dt = 20 s);
 * **integers are integers**: ``n_harmonics = 1e7`` is refused, not read as 10 000 000.
 
 :func:`estimate_cost` gives the memory and time a case needs from its size (time steps,

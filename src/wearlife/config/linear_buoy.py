@@ -1,6 +1,7 @@
 """Schema of the ``linear_buoy`` case: a stand-in per-sea-state model for long-term sweeps.
 
-A 1-DOF heaving buoy in the frequency domain (constant coefficients, or seed 1's hemisphere
+A 1-DOF heaving buoy in the frequency domain (constant coefficients, or the hemisphere of
+Yang, Hals & Moan
 with frequency-dependent ones), the
 PTO piston rigidly tied to it, a seal whose contact pressure is a preload plus a share of the
 sealed (PTO) pressure. A cheap stand-in for the ``wec`` time-domain case in sweeps, and with the
@@ -21,7 +22,7 @@ KIND: Literal["linear_buoy"] = "linear_buoy"
 
 
 class BuoySection(Model):
-    """``[buoy]``: linear heave coefficients, constant in frequency or seed 1's hemisphere.
+    """``[buoy]``: linear heave coefficients, constant in frequency or the paper's hemisphere.
 
     Either ``radius`` (the frequency-dependent A(omega), B(omega), F(omega) of the shipped
     hemisphere table, the same as the ``wec_linear`` and ``wec`` cases use) or the constants

@@ -1,6 +1,6 @@
-"""Schema of the ``[wear]`` table of the ``diesel`` case: fire-ring running-in wear (seed 2 ch. 5).
+"""Schema of the ``[wear]`` table of the ``diesel`` case: fire-ring running-in (MSU thesis ch. 5).
 
-Coefficients per speed default to seed 2 Table 4 (for the speeds it lists); give ``alpha``,
+Coefficients per speed default to the MSU thesis Table 4 (for the speeds it lists); give ``alpha``,
 ``beta``, ``gamma`` (one per speed) or ``histories`` (one wear-rate CSV per speed, header
 ``hours,wear_rate_m_per_h``) to use others. With ``histories`` the coefficients are fitted
 (eqs. 5.18, 5.21-5.23) on the simulated cycle of each speed. ``coefficients = "average"``

@@ -1,4 +1,4 @@
-"""Schema of the ``wec`` case: seed 1's hemisphere buoy with the full hydraulic PTO.
+"""Schema of the ``wec`` case: Yang, Hals & Moan's hemisphere buoy with the full hydraulic PTO.
 
 Sea state -> excitation (shipped hemisphere table) -> Cummins buoy with state-space radiation
 coupled to the hydraulic PTO (cylinder, check valves, accumulators, motor, shaft, generator,
@@ -150,7 +150,7 @@ class GeneratorSection(Model):
 
 
 class SealSection(Model):
-    """``[pto.seal]``: piston-seal friction (seed 1 eq. 10) and normal force."""
+    """``[pto.seal]``: piston-seal friction (Yang, Hals & Moan eq. 10) and normal force."""
 
     preload: PositiveFloat = Field(description="normal force from the seal squeeze [N]")
     pressure_coefficient: NonNegativeFloat = Field(

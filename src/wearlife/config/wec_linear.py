@@ -1,4 +1,4 @@
-"""Schema of the ``wec_linear`` case: heave of seed 1's hemisphere buoy with a linear PTO.
+"""Schema of the ``wec_linear`` case: the hemisphere of Yang, Hals & Moan, linear PTO.
 
 Sea state (modified Pierson-Moskowitz in Hs, T2 or JONSWAP in Hs, Tp, gamma) -> random-phase
 harmonics -> excitation force -> Cummins equation with state-space radiation -> motion
@@ -171,7 +171,7 @@ class EndStopsSection(Model):
     """``[end_stops]``: cushioned stroke limits (:mod:`wearlife.wec.end_stops`).
 
     Positions are heave relative to the mean position; by default the stops engage
-    ``CUSHION_LENGTH`` before the ends of the stroke (the cylinder's in ``wec``, seed 1's 6 m
+    ``CUSHION_LENGTH`` before the ends of the stroke (the cylinder's in ``wec``, the paper's 6 m
     in ``wec_linear``). ``damping`` defaults per law (``DEFAULT_DAMPING``).
     """
 

@@ -18,7 +18,7 @@ scale factor :math:`\kappa` calibrated at one tuned state,
 .. math:: t_L(T) = \min\!\left(\kappa\,\frac{\max(T - T_n, 0)}{2},\ t_{max}\right),\qquad
           \kappa = \frac{2\,t_{L,ref}}{T_{ref} - T_n}.
 
-For the bundled seed-1 case the tuned hold is 1.1 s at T01 = 9 s (Tp = 11.7 s); the numbers
+For the bundled case the tuned hold is 1.1 s at T01 = 9 s (Tp = 11.7 s); the numbers
 it implies are in docs/large_motion.md (``scripts/free_decay_nonlinear.py``).
 """
 

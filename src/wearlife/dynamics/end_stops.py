@@ -60,7 +60,7 @@ LAWS = {"linear": 0, "hunt_crossley": 1, "hydraulic": 2}
 class EndStops:
     """Stroke limits with cushions.
 
-    Defaults: seed 1's cylinder stroke 6 m (+/-3 m about mid-stroke), and a cushion that
+    Defaults: Yang, Hals & Moan's cylinder stroke 6 m (+/-3 m about mid-stroke), and a cushion that
     stops the r = 5 m buoy (M + A_inf ~ 4e5 kg) from 2 m/s within ~0.4 m at ~50 % of
     critical damping.
 

@@ -1,4 +1,4 @@
-"""One engine cycle of the fire ring: the assembled chain of seed 2 chapters 3-4.
+"""One engine cycle of the fire ring: the assembled chain of the MSU thesis chapters 3-4.
 
 crank kinematics -> cylinder pressure (fitted or measured) -> ring-pack gas flow (periodic)
 -> fire-ring motion in its groove (pressure behind the ring) -> liner temperature and oil
@@ -82,7 +82,7 @@ class FilmTemperature:
 
     .. math:: T_{film} = (1 - w)\,T_{liner}(x) + w\,T_{ring}
 
-    The seed takes the viscosity at the liner temperature (w = 0, seed 2 Sec. 4.3: "the
+    The seed takes the viscosity at the liner temperature (w = 0, the MSU thesis Sec. 4.3: "the
     cylinder bore temperatures at the ring locations"). The oil in the film is sheared
     between the liner and the hotter ring face (the top groove at 210 degC in Table 1 against
     124-159 degC on the liner near TDC). The film is micrometres thick, so its temperature
@@ -278,7 +278,7 @@ def fire_ring_film(
     motion: RingMotion,
     dt: float,
 ) -> FilmResult:
-    """Oil film under the fire ring over the cycle (seed 2 eqs. 4.13-4.25).
+    """Oil film under the fire ring over the cycle (MSU thesis eqs. 4.13-4.25).
 
     The gas above the ring is ``p_top`` (cylinder), below it the inter-ring pressure of
     ``gas`` and behind it the pressure set by the ring's groove ``motion``.

@@ -1,6 +1,6 @@
-"""Cylinder pressure over the 720-degree cycle, IMEP, BMEP and brake power (seed 2 Sec. 4.2).
+"""Cylinder pressure over the 720-degree cycle, IMEP, BMEP and brake power (MSU thesis Sec. 4.2).
 
-Seed 2 generated its pressure traces so that they give Table 3's peak pressure and IMEP but
+The MSU thesis generated its pressure traces so that they give Table 3's peak pressure and IMEP but
 does not say how. Here a single-zone model does it: polytropic compression and expansion
 (exponent n) with a Wiebe heat release, a blow-down from exhaust-valve opening to BDC and
 constant intake and exhaust pressures. The heat released Q and the start of combustion are
@@ -53,7 +53,7 @@ class WiebeCombustion:
     polytropic_exponent : float
         Exponent n of compression and expansion [-] (1.35, typical of Diesel cycles).
     intake_pressure, exhaust_pressure : float
-        Manifold pressures during the gas-exchange strokes [Pa] (atmospheric: seed 2 gives
+        Manifold pressures during the gas-exchange strokes [Pa] (atmospheric: the MSU thesis gives
         no boost pressure).
     intake_closing : float
         Inlet-valve closing, start of compression [rad] (BDC, pi).
@@ -152,7 +152,7 @@ def brake_power(
 
 
 def table3_speed_column(speed_rpm: float) -> float:
-    """Seed 2 Table 3's ``N_max [rev/sec]`` column: it equals pi N / 120 (= omega / 4).
+    """The MSU thesis Table 3's ``N_max [rev/sec]`` column: it equals pi N / 120 (= omega / 4).
 
     31.4, 39.3, 47.1, 55.0 at 1200-2100 rpm are pi N/120, not N/60 = 20-35 rev/s; using them
     in eq. 4.12 is what makes Table 3's power pi/2 = 1.57 times the four-stroke relation.

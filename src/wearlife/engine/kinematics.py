@@ -1,4 +1,4 @@
-"""Slider-crank kinematics of the piston (seed 2 eqs. 4.1-4.8).
+"""Slider-crank kinematics of the piston (MSU thesis eqs. 4.1-4.8).
 
 Convention: crank angle theta [rad] with theta = 0 at top dead centre (TDC), piston position
 s measured from TDC towards the crankshaft (down), so s(0) = 0 and s(pi) = stroke.
@@ -27,9 +27,9 @@ class CrankGeometry:
     conrod_length : float
         Connecting-rod length L [m].
     compression_ratio : float
-        r_c = (V_c + V_d) / V_c [-]. Seed 2 Table 1 does not give it; the bundled case uses
+        r_c = (V_c + V_d) / V_c [-]. The MSU thesis Table 1 does not give it; the bundled case uses
         15.0: the 130 x 160 mm, 12.7 L six is the Detroit Diesel Series 60, whose published
-        ratios are 15.0-16.5 (later 17 with EGR), inside Heywood's CI range 12-24 (seed 2
+        ratios are 15.0-16.5 (later 17 with EGR), inside Heywood's CI range 12-24 (MSU thesis
         Sec. 4.1). The low end is the one Table 3 allows: with atmospheric intake and
         n = 1.35 the motored peak is p_in r_c^n = 3.9 MPa at 15.0 but 4.25 MPa at 16.0,
         above Table 3's 4.2 MPa peak at 2100 rpm.

@@ -1,4 +1,4 @@
-"""Axial motion of the fire ring in its groove (seed 2 eqs. 3.37-3.41).
+"""Axial motion of the fire ring in its groove (MSU thesis eqs. 3.37-3.41).
 
 Ring position z in the groove [m]: 0 = seated on the bottom (lower) flank, c = seated on the
 top flank, c the side clearance. The downward force on the ring (eqs. 3.39-3.41)
@@ -30,7 +30,7 @@ from wearlife.errors import check_positive
 
 @dataclass(frozen=True, kw_only=True)
 class GroovedRing:
-    """Fire-ring data for its groove motion (seed 2 Table 1), SI.
+    """Fire-ring data for its groove motion (MSU thesis Table 1), SI.
 
     Attributes
     ----------

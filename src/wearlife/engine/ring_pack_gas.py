@@ -1,9 +1,9 @@
-"""Gas flow through the ring pack: the orifice-volume model (seed 2 eqs. 3.15-3.36).
+"""Gas flow through the ring pack: the orifice-volume model (MSU thesis eqs. 3.15-3.36).
 
 Four pressures (Fig. 3.2): P1 cylinder (given), P2 between the upper and lower compression
 rings, P3 between the lower compression ring and the oil ring, P4 crankcase (atmospheric).
 The three ring gaps are orifices; each inter-ring region is a volume at the temperature of its
-land (isothermal, assumption of seed 2 Sec. 3.1). Mass flow through a gap (eqs. 3.15, 3.23,
+land (isothermal, assumption of the MSU thesis Sec. 3.1). Mass flow through a gap (eqs. 3.15, 3.23,
 3.29), upstream u, downstream d, x = P_d/P_u:
 
 .. math:: \\dot m = C_d A P_u \\sqrt{\\frac{2\\gamma}{R(\\gamma-1)T_u}}
@@ -38,7 +38,7 @@ R_GAS = 287.0
 
 @dataclass(frozen=True, kw_only=True)
 class RingPack:
-    """Ring-pack gas-flow parameters (seed 2 Table 1), SI.
+    """Ring-pack gas-flow parameters (MSU thesis Table 1), SI.
 
     Attributes
     ----------

@@ -1,4 +1,4 @@
-"""Hydraulic power take-off of the seed-1 WEC: its parts' physics and parameters.
+"""Hydraulic power take-off of the WEC of Yang, Hals & Moan: its parts' physics and parameters.
 
 Cylinder chambers, check valves, gas accumulators, motor + shaft + generator, latching.
 

@@ -1,4 +1,4 @@
-r"""Gas (bladder) accumulators, isentropic gas law (seed 1 eqs. 13–15).
+r"""Gas (bladder) accumulators, isentropic gas law (Yang, Hals & Moan eqs. 13–15).
 
 .. math:: P V_g^\gamma = P_0 V_0^\gamma, \qquad \dot V_g = -Q_{in}
 
@@ -14,7 +14,7 @@ from numba import njit
 
 from wearlife.errors import InputError, SimulationError, check_positive
 
-#: Ratio of specific heats of the (nitrogen/air) charge gas, seed 1 after eq. (13).
+#: Ratio of specific heats of the (nitrogen/air) charge gas, Yang, Hals & Moan after eq. (13).
 GAMMA = 1.4
 
 

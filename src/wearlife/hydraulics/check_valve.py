@@ -1,4 +1,4 @@
-r"""Check valves: the orifice law (seed 1 eq. 11) and Borutzky's formula (eq. 12).
+r"""Check valves: the orifice law (Yang, Hals & Moan eq. 11) and Borutzky's formula (eq. 12).
 
 Borutzky, Barnard & Le Bihan (2002) give a single laminar–turbulent flow formula.
 
@@ -47,7 +47,7 @@ class CheckValve:
     Attributes
     ----------
     model : str
-        ``"borutzky"`` (seed 1's choice, eq. 12) or ``"orifice"`` (eq. 11).
+        ``"borutzky"`` (Yang, Hals & Moan's choice, eq. 12) or ``"orifice"`` (eq. 11).
     discharge_coefficient : float
         c_d (= c_turb of eq. 12) [-].
     diameter : float

@@ -1,7 +1,7 @@
 r"""Hydraulic motor with volumetric and mechanical losses, compliant shaft, linear generator.
 
 Motor (Wilson's loss model in the McCandlish & Dorey form, the loss structure of Pedersen's
-bond-graph motor cited by seed 1): with displacement D [m³/rad], pressure difference
+bond-graph motor cited by Yang, Hals & Moan): with displacement D [m³/rad], pressure difference
 ΔP = P_H − P_L, speed ω_m and oil dynamic viscosity μ,
 
 .. math::
@@ -12,7 +12,7 @@ bond-graph motor cited by seed 1): with displacement D [m³/rad], pressure diffe
 
 Shaft: torsional spring k_s with a small structural damping c_s between motor rotor (inertia
 J_m) and generator rotor (J_g). Generator: linear resistor, torque :math:`-c_g\,\omega_g`
-(seed 1: "the generator is considered as a linear resistor").
+(Yang, Hals & Moan: "the generator is considered as a linear resistor").
 
 .. math::
     J_m\dot\omega_m = T_m - T_s,\quad \dot\theta = \omega_m - \omega_g,\quad

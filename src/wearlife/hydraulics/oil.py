@@ -22,9 +22,9 @@ class Oil:
     density : float
         Reference density ρ [kg/m³].
     kinematic_viscosity : float
-        ν [m²/s] (the η of seed 1 eq. 12).
+        ν [m²/s] (the η of Yang, Hals & Moan eq. 12).
     bulk_modulus : float
-        Effective bulk modulus β [Pa] (seed 1 eq. 5).
+        Effective bulk modulus β [Pa] (Yang, Hals & Moan eq. 5).
     """
 
     density: float = 870.0

@@ -1,4 +1,4 @@
-"""The assembled hydraulic PTO of seed 1 Fig. 2.
+"""The assembled hydraulic PTO of Yang, Hals & Moan Fig. 2.
 
 Double-acting cylinder (chambers A, B) → four check valves in a rectifying bridge
 (A→HP, B→HP, LP→A, LP→B) → high-pressure accumulator → motor (→ shaft → generator) → low-pressure

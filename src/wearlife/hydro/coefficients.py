@@ -105,7 +105,7 @@ def _table() -> xr.Dataset:
 def hemisphere(radius: float, *, rho: float = RHO_SEAWATER, g: float = G) -> HeaveCoefficients:
     """Heave coefficients of a floating hemisphere of ``radius`` [m] from the shipped table.
 
-    The table covers nu = omega sqrt(r/g) in [0.02, 4] (0.028-5.6 rad/s at r = 5 m, seed 1's
+    The table covers nu = omega sqrt(r/g) in [0.02, 4] (0.028-5.6 rad/s at r = 5 m, the paper's
     band 0.25-2.25 rad/s with margin) and gives A(inf) from capytaine's infinite-frequency
     solve.
     """

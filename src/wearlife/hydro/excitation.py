@@ -2,7 +2,8 @@ r"""Wave excitation force in the time domain from F(omega) and the wave harmonic
 
 .. math:: F_{exc}(t) = \sum_i |F(\omega_i)|\,a_i\cos(\omega_i t + \varphi_i + \arg F(\omega_i))
 
-for the sea eta(t) = sum a_i cos(omega_i t + phi_i) at the body's axis (linear, seed 1 eq. 1;
+for the sea eta(t) = sum a_i cos(omega_i t + phi_i) at the body's axis (linear,
+Yang, Hals & Moan eq. 1;
 exp(+i omega t) convention of :mod:`wearlife.hydro.coefficients`).
 """
 

@@ -1,4 +1,4 @@
-"""Hydrostatics of the floating hemisphere (seed 1 sec. 2.1: linear restoring force)."""
+"""Hydrostatics of the floating hemisphere (Yang, Hals & Moan sec. 2.1: linear restoring force)."""
 
 from __future__ import annotations
 
@@ -16,6 +16,6 @@ def heave_stiffness(radius: float, rho: float = RHO_SEAWATER, g: float = G) -> f
 def displaced_mass(radius: float, rho: float = RHO_SEAWATER) -> float:
     r"""Mass of the displaced water of a hemisphere :math:`\rho \frac{2}{3}\pi r^3` [kg].
 
-    Seed 1: 2.7e5 kg for r = 5 m (2.68e5 kg at rho = 1025 kg/m^3).
+    Yang, Hals & Moan: 2.7e5 kg for r = 5 m (2.68e5 kg at rho = 1025 kg/m^3).
     """
     return rho * 2.0 / 3.0 * math.pi * check_positive("radius", radius, "m") ** 3

@@ -18,7 +18,7 @@ so that :math:`dV/ds = -A_{wp}`. The nonlinear hydrostatic heave force is
 
 .. math:: F_{hs}(z, \eta) = \rho g V(d) - m g,
 
-and its linearisation about the floating equator (s = 0, a hemisphere submerged, as seed 1's
+and its linearisation about the floating equator (s = 0, a hemisphere submerged, as the paper's
 buoy: Yang, Hals & Moan, sec. 2.1) is :math:`F \approx \rho g V_0 - m g - C s`,
 :math:`C = \rho g \pi r^2`.
 

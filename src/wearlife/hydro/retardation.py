@@ -1,4 +1,4 @@
-r"""Retardation (memory) function of the radiation force (seed 1 eq. 2).
+r"""Retardation (memory) function of the radiation force (Yang, Hals & Moan eq. 2).
 
 .. math:: K(t) = \frac{2}{\pi}\int_0^\infty B(\omega)\cos(\omega t)\,d\omega
 
@@ -48,7 +48,7 @@ def extended_damping(omega: np.ndarray, damping: np.ndarray, d_omega: float):
 
 
 def retardation_function(omega: np.ndarray, damping: np.ndarray, time: np.ndarray) -> np.ndarray:
-    """K(t) [N/(m/s)/s = kg/s^2] at ``time`` [s] from B(omega) [kg/s] (seed 1 eq. 2)."""
+    """K(t) [N/(m/s)/s = kg/s^2] at ``time`` [s] from B(omega) [kg/s] (Yang, Hals & Moan eq. 2)."""
     t = np.asarray(time, dtype=float)
     t_max = max(float(np.max(np.abs(t))), 1.0)
     d_omega = min(math.pi / 8.0 / t_max, float(np.min(np.diff(omega))) / 4.0)

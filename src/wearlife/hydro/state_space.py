@@ -1,4 +1,4 @@
-r"""Low-order state-space model of the radiation memory force (seed 1 eqs. 3-4).
+r"""Low-order state-space model of the radiation memory force (Yang, Hals & Moan eqs. 3-4).
 
 Method: frequency-domain identification (Perez & Fossen 2009, "A Matlab toolbox for parametric
 identification of radiation-force models of ships and offshore structures"). The transfer

@@ -1,1 +1,1 @@
-"""Measurement of ring wear: radioactive-ion-implantation (RII) sensitivity (seed 2, app. A)."""
+"""Measurement of ring wear: radioactive-ion-implantation (RII) sensitivity (MSU thesis, app. A)."""

@@ -1,4 +1,4 @@
-"""Radioactive-ion-implantation (RII) wear measurement calculator (seed 2, appendix A).
+"""Radioactive-ion-implantation (RII) wear measurement calculator (MSU thesis, appendix A).
 
 How much to implant, how long to count, and the smallest wear the measurement can see.
 

@@ -1,4 +1,4 @@
-"""Plots of the engine cycle vs crank angle, in the style of seed 2 Figs. 3.5-4.18.
+"""Plots of the engine cycle vs crank angle, in the style of the MSU thesis Figs. 3.5-4.18.
 
 One panel per speed. Built on ``matplotlib.figure.Figure`` (no pyplot, nothing global).
 """
@@ -35,7 +35,7 @@ def _finish(ax, speed: float, ylabel: str) -> None:
 
 
 def ring_pack_pressures(ds: xr.Dataset) -> Figure:
-    """Cylinder, inter-ring and behind-ring pressures (seed 2 Figs. 3.5-3.8)."""
+    """Cylinder, inter-ring and behind-ring pressures (MSU thesis Figs. 3.5-3.8)."""
     fig, axes = _panels(ds)
     deg = _degrees(ds)
     for ax, speed in zip(axes, ds["speed"].values, strict=True):
@@ -62,7 +62,7 @@ def _curve_per_speed(
 
 
 def ring_groove_position(ds: xr.Dataset, side_clearance: float) -> Figure:
-    """Fire-ring position in its groove (seed 2 Figs. 3.9-3.12)."""
+    """Fire-ring position in its groove (MSU thesis Figs. 3.9-3.12)."""
     fig, axes = _curve_per_speed(ds, "ring_groove_position", "ring position in groove [m]")
     for ax in axes:
         ax.axhline(side_clearance, color="0.5", lw=0.6, ls="--")
@@ -71,17 +71,17 @@ def ring_groove_position(ds: xr.Dataset, side_clearance: float) -> Figure:
 
 
 def film_thickness(ds: xr.Dataset) -> Figure:
-    """Minimum oil-film thickness of the fire ring (seed 2 Figs. 4.11-4.14)."""
+    """Minimum oil-film thickness of the fire ring (MSU thesis Figs. 4.11-4.14)."""
     return _curve_per_speed(ds, "film_thickness", "minimum oil film [m]", log=True)[0]
 
 
 def friction_force(ds: xr.Dataset) -> Figure:
-    """Friction force on the fire ring (seed 2 Figs. 4.15-4.18)."""
+    """Friction force on the fire ring (MSU thesis Figs. 4.15-4.18)."""
     return _curve_per_speed(ds, "friction_force", "friction force, down + [N]")[0]
 
 
 def pv_diagram(ds: xr.Dataset, crank: CrankGeometry) -> Figure:
-    """Cylinder pressure vs volume of one cylinder (seed 2 Figs. 4.7-4.10)."""
+    """Cylinder pressure vs volume of one cylinder (MSU thesis Figs. 4.7-4.10)."""
     fig, axes = _panels(ds)
     volume = cylinder_volume(ds["crank_angle"].values, crank)
     for ax, speed in zip(axes, ds["speed"].values, strict=True):

@@ -19,7 +19,7 @@ if TYPE_CHECKING:  # pragma: no cover
 
 
 def position_with_turning_points(ds: xr.Dataset) -> Figure:
-    """Ring position vs time with the turning points marked (seed 1 Fig. 8)."""
+    """Ring position vs time with the turning points marked (Yang, Hals & Moan Fig. 8)."""
     fig, ax = single_axes()
     t = ds["time"].values
     x = ds["position"].values
@@ -35,7 +35,7 @@ def position_with_turning_points(ds: xr.Dataset) -> Figure:
 
 
 def sliding_distance_fit(fit: SlidingFit) -> Figure:
-    """Sliding distance at fixed intervals with its linear fit (seed 1 Fig. 10)."""
+    """Sliding distance at fixed intervals with its linear fit (Yang, Hals & Moan Fig. 10)."""
     fig, ax = single_axes()
     ax.plot(fit.times, fit.distances, "o", label="sliding distance")
     line = fit.intercept + fit.slope * fit.times

@@ -1,4 +1,4 @@
-"""Plots of the hydraulic PTO run: seal normal force, pressures, latching (seed 1 Figs 6–8).
+"""Hydraulic PTO plots: seal normal force, pressures, latching (Yang, Hals & Moan Figs 6-8).
 
 ``matplotlib.figure.Figure`` only (no pyplot); every function returns a Figure.
 """
@@ -14,7 +14,7 @@ from wearlife.plots import single_axes
 
 
 def normal_force(ds: xr.Dataset) -> Figure:
-    """Seal normal force vs time (seed 1 Fig. 6)."""
+    """Seal normal force vs time (Yang, Hals & Moan Fig. 6)."""
     fig, ax = single_axes(9, 3.5)
     ax.plot(ds["time"].values, ds["normal_force"].values, lw=0.6)
     ax.set(
@@ -72,7 +72,7 @@ def pressures(ds: xr.Dataset) -> Figure:
 
 
 def valve_characteristic_figure(valve: CheckValve, *, rho: float, nu: float) -> Figure:
-    """Seed 1 Fig. 4: flow vs pressure drop by eq. 11 and eq. 12, full range and a zoom."""
+    """Yang, Hals & Moan Fig. 4: flow vs pressure drop, eqs. 11 and 12, full range and a zoom."""
     lam = nu * valve.transition_reynolds / (2.0 * valve.discharge_coefficient * valve.diameter)
     dp_transition = 0.5 * rho * lam * lam  # drop at which the laminar term equals the turbulent
     fig = Figure(figsize=(7.0, 6.5), layout="constrained")

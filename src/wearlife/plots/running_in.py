@@ -1,4 +1,4 @@
-"""Figures of the running-in wear of the fire ring (seed 2, figs. 5.2-5.7 and Table 4).
+"""Figures of the running-in wear of the fire ring (MSU thesis, figs. 5.2-5.7 and Table 4).
 
 Each function takes a Diesel wear dataset (``wear.fire_ring.DieselWear.cycle_dataset`` or
 ``hours_dataset``) or the coefficient table and returns a ``matplotlib.figure.Figure``.

@@ -1,4 +1,4 @@
-"""Time to a wear limit for one operating state (seed 1, eq. 24).
+"""Time to a wear limit for one operating state (Yang, Hals & Moan, eq. 24).
 
 .. math:: t_{max} = \\frac{\\Delta h}{K\\,p\\,v} + t_0, \\qquad \\Delta h = h_{max} - h_0 ,
 
@@ -78,7 +78,7 @@ def time_to_wear_limit(
 
     Examples
     --------
-    Seed 1's example: :math:`K = 10^{-17}`, :math:`p = 6` MPa, :math:`v = 0.28` m/s,
+    Yang, Hals & Moan's example: :math:`K = 10^{-17}`, :math:`p = 6` MPa, :math:`v = 0.28` m/s,
     :math:`\\Delta h = 0.2` mm gives 3307 h.
 
     >>> round(time_to_wear_limit(allowed_wear=0.2e-3, wear_coefficient=1e-17,

@@ -1,6 +1,6 @@
 """Long-term (unconditional) wear life over a scatter diagram of sea states.
 
-Seed 1 (Yang, Hals & Moan, sec. 4) computes the life conditional on one sea state and names the
+Yang, Hals & Moan (sec. 4) computes the life conditional on one sea state and names the
 unconditional life over the joint distribution of :math:`(H_s, T)` as the next step. With the
 damage intensity of eq. (21), :math:`\\dot h_i = K p_i v_i`, in sea state :math:`i` of
 probability :math:`q_i`, the long-term wear rate is the probability-weighted sum

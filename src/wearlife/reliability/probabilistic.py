@@ -1,6 +1,6 @@
 """Probabilistic long-term life with uncertain inputs: Monte Carlo, FORM and R(t) (openturns).
 
-Seed 1's conclusions ask for the uncertain parameters (K, p, limits) to be treated
+Yang, Hals & Moan's conclusions ask for the uncertain parameters (K, p, limits) to be treated
 probabilistically. With the sweep's per-state sliding speeds :math:`v_i` and sealed pressures
 :math:`P_i` (probabilities :math:`q_i`), the contact pressure of state :math:`i` is
 :math:`p_i = p_{pre} + c P_i` and the long-term wear rate and life of one set of inputs

@@ -1,6 +1,6 @@
 """Wear coefficient by lubrication regime: the share of the sliding done in asperity contact.
 
-Seed 1 (Yang, Hals & Moan) applies one boundary Archard coefficient :math:`K` to every sea state.
+Yang, Hals & Moan apply one boundary Archard coefficient :math:`K` to every sea state.
 A lubricated reciprocating seal, however, builds an oil film that grows with the sliding speed;
 only the asperities that reach through the film wear the seal. Published seal-wear models apply
 Archard's law to the solid-contact pressure alone, the film carrying the rest (IFAS, RWTH

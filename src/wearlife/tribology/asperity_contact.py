@@ -1,6 +1,7 @@
 """Asperity contact pressure of rough surfaces (Greenwood and Tripp 1970).
 
-Not in seed 2: its film is carried by oil alone, which near firing TDC (piston at rest, 8 MPa
+Not in the MSU thesis: its film is carried by oil alone, which near firing TDC (piston at
+rest, 8 MPa
 behind the ring) lets the squeeze film thin without bound. The asperities carry the load
 there instead, keeping the minimum film at a fraction of the roughness:
 

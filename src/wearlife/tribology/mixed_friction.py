@@ -2,11 +2,11 @@
 
 Two friction models (``[lubrication] friction_model``):
 
-``thesis`` (seed 2 eqs. 4.22, 4.26, kept for reproduction):
+``thesis`` (MSU thesis eqs. 4.22, 4.26, kept for reproduction):
 
 Film parameter lambda = h_min / sigma with the composite roughness
 sigma = sqrt(sigma_ring^2 + sigma_bore^2). Boundary lubrication at or below lambda_b = 1,
-hydrodynamic at or above lambda_h = 5 (seed 2 Table 1), mixed between with the metal-to-metal
+hydrodynamic at or above lambda_h = 5 (MSU thesis Table 1), mixed between with the metal-to-metal
 fraction alpha falling linearly in lambda (the seed only fixes the end points):
 
 .. math:: \\alpha = \\mathrm{clip}\\left(\\frac{\\lambda_h - \\lambda}{\\lambda_h - \\lambda_b},

@@ -1,6 +1,6 @@
 """Oil film between the ring face and the liner: Reynolds equation and load balance.
 
-Seed 2 eqs. 4.13-4.20, 4.23-4.25. Axial coordinate x across the ring face, 0 at the top
+The MSU thesis eqs. 4.13-4.20, 4.23-4.25. Axial coordinate x across the ring face, 0 at the top
 (combustion-side) edge, T_r at the bottom edge, positive down like the piston velocity U.
 In the ring's frame the liner slides at -U, and the axisymmetric Reynolds equation (eq. 4.15)
 
@@ -54,7 +54,7 @@ from wearlife.tribology.ring_film_jfo import jfo_film_cycle
 
 @dataclass(frozen=True, kw_only=True)
 class RingFace:
-    """Fire-ring face and tension (seed 2 Table 1), SI.
+    """Fire-ring face and tension (MSU thesis Table 1), SI.
 
     Attributes
     ----------

@@ -4,7 +4,7 @@ Same ring, load balance and backward-Euler march as :mod:`wearlife.tribology.rin
 the film may rupture and reform with the oil conserved (Jakobsson-Floberg-Olsson conditions).
 Unknowns at each node: pressure p and fractional film content theta (oil volume per gap
 volume). In the ring frame the liner slides at -U, so the mean oil velocity is c = -U/2 and
-the transient Reynolds equation (seed 2 eq. 4.15 with the oil content theta h in the
+the transient Reynolds equation (MSU thesis eq. 4.15 with the oil content theta h in the
 transport terms; Elrod 1981, "A cavitation algorithm", J. Lubrication Technology 103) is
 
 .. math:: \\frac{\\partial (\\theta h)}{\\partial t} + \\frac{\\partial q}{\\partial x} = 0,\\quad
@@ -22,7 +22,7 @@ flux c theta h as c (theta_up h_up + h_face - h_up): the oil content taken upwin
 differencing, which keeps the matrix below an M-matrix) plus a term independent of the
 cavitation set that makes it central in the full film (second order there, first order in
 the rupture position), backward Euler in time. The two edge nodes carry the gas pressures
-(seed 2 eq. 4.18). Summing the cell equations telescopes the fluxes, so the oil volume
+(MSU thesis eq. 4.18). Summing the cell equations telescopes the fluxes, so the oil volume
 V = sum theta h dx changes by exactly dt (q_top - q_bottom) per step (tested to 1e-6 over a
 cycle).
 
@@ -38,7 +38,7 @@ pressure (below), so the cavity pressures follow the set for ``CAVITY_PRESSURE_U
 passes and are then frozen (a solve that still does not settle in ``MAX_ACTIVE_SET_PASSES``
 is reported as an error). Each pass is one Thomas solve.
 
-Edges. Both edge nodes are oil reservoirs at the gas pressures (seed 2 eq. 4.18, the
+Edges. Both edge nodes are oil reservoirs at the gas pressures (MSU thesis eq. 4.18, the
 flooded ring of the seed and of the half-Sommerfeld film), and a cavity that reaches an edge
 is open to that edge's gas, at max(p_gas, p_c). Limitation: a reservoir at the outlet edge
 (the liner slides out of the gap there) can feed oil back into the gap when the gas pressure

@@ -1,4 +1,4 @@
-r"""Piston-seal friction, seed 1 eq. (10) (the 20-sim piston–cylinder friction model).
+r"""Piston-seal friction, Yang, Hals & Moan eq. (10) (the 20-sim piston–cylinder friction model).
 
 .. math::
     F_f = F_n\{\mu_c + [\mu_s|\tanh(k v)| - \mu_c] e^{-(v/v_{st})^2}\}\,\mathrm{sign}(v)
@@ -10,7 +10,8 @@ with sign(v) regularised as tanh(v/v_ε) (and |tanh(kv)| sign(v) = tanh(kv) exac
     F_f = F_n\{\mu_c \tanh(v/v_\epsilon)
           + [\mu_s \tanh(k v) - \mu_c\tanh(v/v_\epsilon)] e^{-(v/v_{st})^2} + \mu_v v\}.
 
-Normal force (seed 1 after eq. 10): preload from the seal squeeze plus a part proportional to
+Normal force (Yang, Hals & Moan after eq. 10): preload from the seal squeeze plus a part
+proportional to
 the sealed pressure, here the pressure difference across the piston,
 :math:`F_n = F_{pre} + k_p\,|P_A - P_B|`, with |x| regularised as x tanh(x/δ_p). The same
 F_n is the normal force of the Archard wear model.

@@ -1,6 +1,6 @@
-"""Oil viscosity vs temperature: the Vogel equation (seed 2 eq. 4.21, Table 2).
+"""Oil viscosity vs temperature: the Vogel equation (MSU thesis eq. 4.21, Table 2).
 
-Unit correction: seed 2 states the viscosity unit as N s/m^2, but with Table 2's constants
+Unit correction: the MSU thesis states the viscosity unit as N s/m^2, but with Table 2's constants
 that gives 3.4 Pa s for SAE 30 at 150 degC, a thousand times a warm engine oil (SAE 30 is
 about 10 mPa s at 100 degC, a few mPa s at 150 degC). The constant ``a`` is therefore in
 centipoise (mPa s) and is converted to Pa s once here (:data:`A_UNIT_TO_PA_S`). Check: SAE 30
@@ -23,7 +23,7 @@ from wearlife.errors import InputError, check_positive
 #: Table 2's ``a`` is in mPa s (cP); multiply by this to get Pa s.
 A_UNIT_TO_PA_S = 1.0e-3
 
-#: Seed 2 Table 2 as printed: SAE grade -> (a [mPa s], b [degC], c [degC]).
+#: The MSU thesis Table 2 as printed: SAE grade -> (a [mPa s], b [degC], c [degC]).
 VOGEL_TABLE: dict[str, tuple[float, float, float]] = {
     "5W": (0.05567, 900.0, 110.8),
     "10W": (0.04082, 1066.0, 116.5),

@@ -20,7 +20,7 @@ so the period ratios to :math:`T_p` are fixed numbers:
 * energy period :math:`T_e = T_{-10} = 2\\pi\\, m_{-1}/m_0 = T_p\\,(5/4)^{-1/4}\\Gamma(5/4)
   = 0.8572\\,T_p`.
 
-These agree with the ratios quoted in ``shared/reference/long_term.toml`` (0.710, 0.772) and
+These agree with the ratios quoted for the North Sea joint model of Haver et al. (0.710, 0.772) and
 DNV-RP-C205 sec. 3.5.5; the tests check them against numerical moments of the spectrum.
 """
 

@@ -9,7 +9,7 @@ A scatter diagram is a list of sea states :math:`(H_s, T)` with probabilities of
   each following row is an :math:`H_s` [m] then the counts (normalised to probabilities);
 * a parametric joint model discretised into bins (:func:`discretise_joint_model`): the
   3-parameter Weibull :math:`H_s` and lognormal :math:`T_p | H_s` of
-  ``shared/reference/long_term.toml`` (bundled as ``data/north_sea_joint_model.toml``),
+  the joint model of Haver et al. (bundled as ``data/north_sea_joint_model.toml``),
 
 .. math:: F_{H}(h) = 1 - \\exp\\left[-\\left(\\frac{h-\\gamma}{\\alpha}\\right)^\\beta\\right],
           \\qquad \\ln T_p \\mid H_s \\sim N\\big(\\mu(H_s), \\sigma^2(H_s)\\big),

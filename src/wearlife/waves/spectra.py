@@ -3,7 +3,7 @@
 All spectra are one-sided in angular frequency, S(omega) [m^2 s/rad], with
 m0 = integral S d omega = Hs^2 / 16.
 
-Period convention (seed 1 calls T2 the "mean wave period" without naming the moment):
+Period convention (Yang, Hals & Moan calls T2 the "mean wave period" without naming the moment):
 wearlife reads it by default as the mean period T01 = T1 = 2 pi m0/m1 (ISSC / ITTC form in
 T1), because the seed's published wave spectral peak, 0.5522 rad/s, fits T01 = 9 s (analytic
 peak 0.539 rad/s) far better than Tz = 9 s (0.496 rad/s), and because over the seed's band
@@ -46,7 +46,7 @@ def modified_pierson_moskowitz(
     .. math:: S(\omega) = \frac{H_s^2 B}{4\,\omega^5} \exp(-B/\omega^4),\quad
               B = \frac{16\pi^3}{T_{02}^4}\ \text{or}\ \frac{(2\pi/\Gamma(3/4))^4}{T_{01}^4}
 
-    (ITTC 1978; seed 1 sec. 4 uses it with Hs and the mean period T2.)
+    (ITTC 1978; Yang, Hals & Moan sec. 4 uses it with Hs and the mean period T2.)
 
     Parameters
     ----------

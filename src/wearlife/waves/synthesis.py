@@ -1,4 +1,4 @@
-r"""Random-phase synthesis of an irregular sea from a spectrum (seed 1 sec. 4).
+r"""Random-phase synthesis of an irregular sea from a spectrum (Yang, Hals & Moan sec. 4).
 
 The sea is a sum of N harmonics at the axis of the body,
 
@@ -6,7 +6,8 @@ The sea is a sum of N harmonics at the axis of the body,
           \Delta\omega_i},
 
 with phases uniform on [0, 2 pi) from a seeded generator (fixed in time). Frequencies are the
-midpoints of N equal bins over [omega_min, omega_max] (seed 1: N = 200, d_omega = 0.01 rad/s,
+midpoints of N equal bins over [omega_min, omega_max] (Yang, Hals & Moan:
+N = 200, d_omega = 0.01 rad/s,
 0.25-2.25 rad/s), or, with ``random_spacing``, one uniformly drawn point inside each bin, which
 breaks the repeat period T = 2 pi / d_omega of the equally spaced record (every harmonic
 advances by a whole number of half turns over T: the record repeats itself or its mirror

@@ -1,4 +1,4 @@
-"""Archard sliding wear (seed 1, eqs. 16-18 and 23).
+"""Archard sliding wear (Yang, Hals & Moan, eqs. 16-18 and 23).
 
 .. math::
 

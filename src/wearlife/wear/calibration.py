@@ -1,4 +1,4 @@
-"""Running-in coefficients from a measured wear-rate history (seed 2, eqs. 5.18, 5.21-5.23).
+"""Running-in coefficients from a measured wear-rate history (MSU thesis, eqs. 5.18, 5.21-5.23).
 
 Schneider et al. fitted the fire-ring wear rate they measured (SLA) with eq. (5.18),
 

@@ -1,6 +1,6 @@
 """Turning points, motion amplitudes and sliding statistics of a reciprocating motion record.
 
-Seed 1 (Yang, Hals & Moan), eqs. (19)-(20): the sliding distance of a ring over a time
+Yang, Hals & Moan (Yang, Hals & Moan), eqs. (19)-(20): the sliding distance of a ring over a time
 :math:`T_w` is
 
 .. math:: x = N_T\\,E[s] = T_w\\,E[s]\\,\\nu ,
@@ -155,7 +155,7 @@ def cumulative_sliding_distance(position: np.ndarray, threshold: float = 0.0) ->
 
 @dataclass(frozen=True, kw_only=True)
 class SlidingStatistics:
-    """Sliding statistics of a motion record over a time window (seed 1, eqs. 19-20).
+    """Sliding statistics of a motion record over a time window (Yang, Hals & Moan, eqs. 19-20).
 
     Attributes
     ----------
@@ -236,7 +236,7 @@ def sliding_statistics(
     threshold : float, default 0
         Turning-point hysteresis [m], see :func:`turning_points`.
     window : (float, float), optional
-        Analyse only ``window[0] <= t <= window[1]`` [s] (seed 1 uses 200-1400 s).
+        Analyse only ``window[0] <= t <= window[1]`` [s] (Yang, Hals & Moan uses 200-1400 s).
 
     Returns
     -------

@@ -59,21 +59,21 @@ __all__ = [
     "wear_from_case",
 ]
 
-#: Seed 2, Table 4: running-in coefficients per engine speed [rpm] (alpha, gamma [m^2/N];
-#: beta [1/m]), also in /work/shared/reference/diesel_12l.toml [published_results.table4].
+#: The MSU thesis, Table 4: running-in coefficients per engine speed [rpm] (alpha, gamma [m^2/N];
+#: beta [1/m]).
 TABLE4: dict[int, RunningInCoefficients] = {
     1200: RunningInCoefficients(alpha=6.2e-16, beta=5.2e-7, gamma=1.3e-16),
     1500: RunningInCoefficients(alpha=7.7e-16, beta=6.2e-7, gamma=1.7e-16),
     1800: RunningInCoefficients(alpha=9.5e-16, beta=3.2e-7, gamma=2.6e-16),
     2100: RunningInCoefficients(alpha=22e-16, beta=4.9e-7, gamma=5.2e-16),
 }
-#: Seed 2, Table 4, "average coefficient" row: (mean, +- error) per coefficient [SI].
+#: The MSU thesis, Table 4, "average coefficient" row: (mean, +- error) per coefficient [SI].
 TABLE4_AVERAGE: dict[str, tuple[float, float]] = {
     "alpha": (11.3e-16, 5.7e-16),
     "beta": (4.9e-7, 1.0e-7),
     "gamma": (2.71e-16, 1.4e-16),
 }
-#: Fire ring of the 12.7 L Diesel (seed 2; bore 0.130 m, ring axial height 3.91 mm).
+#: Fire ring of the 12.7 L Diesel (MSU thesis; bore 0.130 m, ring axial height 3.91 mm).
 FIRE_RING = RingGeometry(diameter=0.130, thickness=3.91e-3)
 
 
@@ -231,7 +231,7 @@ def average_coefficients(
 ) -> RunningInCoefficients:
     """One set for every speed: Table 4's printed average row, else the mean over the speeds.
 
-    Seed 2 (after eq. 5.32): "Ring wear rate at each engine speed is evaluated with the
+    The MSU thesis (after eq. 5.32): "Ring wear rate at each engine speed is evaluated with the
     average coefficients shown in this table".
     """
     if coefficients is TABLE4:
@@ -297,7 +297,7 @@ def diesel_wear(
     cycles : iterable of CycleLike
         One simulated cycle per speed.
     coefficients : mapping
-        Speed [rpm] -> running-in coefficients (default: seed 2 Table 4).
+        Speed [rpm] -> running-in coefficients (default: the MSU thesis Table 4).
     mode : {"average", "per_speed"}
         ``average`` (the seed's evaluation): every speed uses one set, Table 4's average row
         (or the mean of the per-speed sets); ``per_speed``: each speed its own set.
@@ -408,7 +408,7 @@ def diesel_wear(
     if histories is not None:
         source = "fitted to wear-rate histories"
     elif coefficients is TABLE4:
-        source = "seed 2 Table 4"
+        source = "the MSU thesis Table 4"
     else:
         source = "case file"
     summary = {

@@ -37,7 +37,7 @@ __all__ = ["MotionWearAnalysis", "SlidingFit", "analyse_motion", "fit_sliding_sp
 
 @dataclass(frozen=True, kw_only=True)
 class SlidingFit:
-    """Linear fit of the sliding distance sampled every ``interval`` seconds (seed 1 Fig. 10).
+    """Linear fit of the sliding distance sampled every ``interval`` s (Yang, Hals & Moan Fig. 10).
 
     Attributes
     ----------

@@ -1,6 +1,6 @@
-"""Running-in wear of the fire ring from the friction over one engine cycle (seed 2, ch. 5).
+"""Running-in wear of the fire ring from the friction over one engine cycle (MSU thesis, ch. 5).
 
-The wear law (seed 2, eqs. 5.13-5.15; the OCR prints the exponent and the product garbled, read
+The wear law (MSU thesis, eqs. 5.13-5.15; the OCR prints the exponent and the product garbled, read
 here from the dimensions and from eq. 5.20):
 
 .. math::
@@ -64,7 +64,7 @@ __all__ = [
     "worn_width_rate_over_cycle",
 ]
 
-#: Film parameter at and above which the ring is fully hydrodynamic (seed 2, section 4.5).
+#: Film parameter at and above which the ring is fully hydrodynamic (MSU thesis, section 4.5).
 LAMBDA_HYDRODYNAMIC = 5.0
 
 

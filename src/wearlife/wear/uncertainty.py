@@ -1,4 +1,4 @@
-"""Uncertainty of the running-in coefficients and of the wear they predict (seed 2, 5.24-5.32).
+"""Uncertainty of the running-in coefficients and of the wear they predict (MSU thesis, 5.24-5.32).
 
 The coefficients come from Schneider's (a, b, c) and the modelled cycle through eqs.
 (5.21)-(5.23), :math:`\\alpha = a\\pi D_r T_r/(F_f U_p)`, :math:`\\beta = b/U_p`,

@@ -5,7 +5,7 @@ Geometry (a rigid ring worn by a rigid bore). The new face stands proud of the l
 offset :math:`x_c - T_r/2`). Wearing the running surface down by a radial depth :math:`d`
 removes :math:`\\max(d - \\delta u^2, 0)` at each x: a flat worn land where
 :math:`\\delta u^2 < d`, the parabola outside it (:class:`wearlife.tribology.ring_film.RingFace`
-``worn_depth``). The volume removed, spread over the face as seed 2 eq. (5.19) spreads it,
+``worn_depth``). The volume removed, spread over the face as the MSU thesis eq. (5.19) spreads it,
 gives the worn width
 
 .. math:: W_w(d) = \\frac{1}{T_r}\\int_0^{T_r}\\max(d - \\delta u^2, 0)\\,dx ,
@@ -56,7 +56,7 @@ __all__ = [
 
 @dataclass(frozen=True, kw_only=True)
 class CrownGeometry:
-    """Parabolic crown of the ring face (seed 2 Table 1), SI.
+    """Parabolic crown of the ring face (MSU thesis Table 1), SI.
 
     Attributes
     ----------

@@ -1,4 +1,4 @@
-r"""The seed-1 hydraulic PTO as a WEC component (Yang, Hals & Moan eqs. 5–15, Fig. 2).
+r"""The hydraulic PTO of Yang, Hals & Moan as a WEC component (their eqs. 5–15, Fig. 2).
 
 Double-acting cylinder (chambers A, B) → four check valves in a rectifying bridge
 (A→HP, B→HP, LP→A, LP→B) → high-pressure accumulator → motor → shaft → generator →

@@ -8,7 +8,7 @@ from wearlife.config.wec import pto_from_config
 from wearlife.hydraulics.pto import PTO
 
 
-def seed1_pto(**overrides: object) -> PTO:
+def paper_pto(**overrides: object) -> PTO:
     """The bundled case's PTO; keyword overrides replace whole parts (``seal=...``)."""
     with as_file(files("wearlife") / "data" / "wec_sphere.toml") as path:
         cfg = load_case(path).config
