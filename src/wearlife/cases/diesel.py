@@ -3,7 +3,7 @@
 Per speed: cylinder pressure (Wiebe fit to peak pressure and IMEP, or a measured trace), BMEP
 and brake power, periodic ring-pack gas flow and blow-by, fire-ring groove motion, oil film and
 mixed friction (:func:`wearlife.engine.cycle.simulate_cycle`). Writes a summary per speed, a
-``timeseries`` dataset over (speed, crank_angle) and the seed's figures 3.5-4.18.
+``timeseries`` dataset over (speed, crank_angle) and the thesis' figures 3.5-4.18.
 
 Power check: Table 3's power column is BMEP V_D N_max / 2 with its "N_max [rev/sec]" column,
 which is pi N / 120 (31.4 at 1200 rpm), not N / 60 (20 rev/s); the four-stroke relation
@@ -338,7 +338,7 @@ def run(loaded: LoadedCase) -> CaseResult:
     for rpm, out in speeds.items():
         check_solution(rpm, out)
     lam_h = cfg.lubrication.lambda_hydrodynamic
-    thesis_work = {  # the friction work Table 4 was calibrated on: the seed's rule, same film
+    thesis_work = {  # the friction work Table 4 was calibrated on: the thesis' rule, same film
         r.speed_rpm: integrals_of_cycle(
             with_friction_model(r, engine, "thesis"), lambda_hydrodynamic=lam_h
         )

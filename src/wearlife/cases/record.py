@@ -19,7 +19,7 @@ def run(loaded: LoadedCase) -> CaseResult:
     """Run a ``wear_record`` case."""
     cfg: RecordCase = loaded.config  # type: ignore[assignment]
     rec = read_motion_record(
-        loaded.resolve(cfg.record.path),
+        loaded.resolve(cfg.record.path, "record.path"),
         time_column=cfg.record.time_column,
         position_column=cfg.record.position_column,
         normal_force_column=cfg.record.normal_force_column,
@@ -31,7 +31,7 @@ def run(loaded: LoadedCase) -> CaseResult:
     summary = {
         "case": {"kind": KIND, "name": cfg.case.name, "file": str(loaded.path)},
         "record": {
-            "path": str(loaded.resolve(cfg.record.path)),
+            "path": str(loaded.resolve(cfg.record.path, "record.path")),
             "samples": int(rec.time.size),
             "duration_s": float(rec.time[-1] - rec.time[0]),
             "window_s": list(window),

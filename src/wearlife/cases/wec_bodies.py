@@ -30,6 +30,7 @@ import xarray as xr
 
 from wearlife.config import LoadedCase
 from wearlife.config.bodies import FIXED, MultiBodySection, bodies_dataset
+from wearlife.config.paths import case_file_path
 from wearlife.config.record import AnalysisSection
 from wearlife.config.wec import pto_from_config, swept_sea_state
 from wearlife.config.wec_bodies import KIND, WecBodiesCase
@@ -101,7 +102,9 @@ def model_from_config(
     sea_cfg = cfg.sea_state if sea_cfg is None else sea_cfg
     sea, _ = sea_of(sea_cfg)
     folder = (Path() if base is None else base).resolve()
-    files = sorted({(folder / b.hydrodynamics).resolve() for b in cfg.bodies})
+    files = sorted(
+        {case_file_path(b.hydrodynamics, folder, "bodies.hydrodynamics") for b in cfg.bodies}
+    )
     stamp = tuple((str(f), f.stat().st_mtime_ns if f.is_file() else 0) for f in files)
     ds, masses, body, rad = _hydrodynamics(
         cfg.multibody.model_dump_json(),

@@ -74,7 +74,7 @@ def particles(
     branching_ratio: float | None = typer.Option(
         None,
         "--branching-ratio",
-        help="Gammas per decay y [-] in (0, 1]: only to show the seed's printed eq. (A.4), "
+        help="Gammas per decay y [-] in (0, 1]: only to show the thesis' printed eq. (A.4), "
         "which multiplies N by y; the nuclei count does not depend on it.",
     ),
     as_json: bool = _JSON,

@@ -16,6 +16,7 @@ from pydantic import BaseModel, ValidationError
 
 from wearlife.config import diesel, guards, linear_buoy, record, wec, wec_bodies, wec_linear
 from wearlife.config.base import CaseMeta, Model, to_input_error
+from wearlife.config.paths import case_file_path
 from wearlife.errors import InputError
 
 #: Case kind -> schema. A new case kind adds one entry here.
@@ -37,10 +38,9 @@ class LoadedCase:
     config: BaseModel
     path: Path
 
-    def resolve(self, relative: str) -> Path:
-        """Absolute path of a file named in the case, relative to the case file's folder."""
-        candidate = Path(relative).expanduser()
-        return candidate if candidate.is_absolute() else (self.path.parent / candidate).resolve()
+    def resolve(self, relative: str, field: str = "path") -> Path:
+        """Absolute path of a file named in the case (relative to its folder, or ``wearlife:``)."""
+        return case_file_path(relative, self.path.parent, field)
 
 
 def parse_case(data: dict, path: Path) -> LoadedCase:

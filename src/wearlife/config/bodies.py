@@ -41,6 +41,7 @@ import xarray as xr
 from pydantic import Field, ValidationError, field_validator, model_validator
 
 from wearlife.config.base import Model, NonNegativeFloat, PositiveFloat, to_input_error
+from wearlife.config.paths import case_file_path
 from wearlife.config.wec import (
     AccumulatorSection,
     CylinderSection,
@@ -280,7 +281,7 @@ def bodies_dataset(section: MultiBodySection, base: Path) -> tuple[xr.Dataset, d
             sorted(files),
             "must be one file for all bodies (their hydrodynamic coupling is in one BEM solve)",
         )
-    path = (base / section.bodies[0].hydrodynamics).resolve()
+    path = case_file_path(section.bodies[0].hydrodynamics, base, "bodies.hydrodynamics")
     if not path.is_file():
         raise InputError("bodies.hydrodynamics", str(path), "file not found")
     ds = load_hydrodynamics(path, rho=section.water.density)

@@ -18,6 +18,7 @@ from typing import Literal, Self
 from pydantic import Field, model_validator
 
 from wearlife.config.base import Model, PositiveFloat
+from wearlife.config.paths import case_file_path
 from wearlife.control.settings_table import SettingsTable, read_settings_table
 from wearlife.errors import InputError
 
@@ -92,8 +93,7 @@ class ControlTableSection(Model):
 
     def loaded(self, folder: Path) -> dict:
         """The table of ``file`` (relative to ``folder``) as inline values."""
-        path = Path(self.file).expanduser()
-        path = path if path.is_absolute() else (folder / path).resolve()
+        path = case_file_path(self.file, folder, "control.table.file")
         table = read_settings_table(path, where="control.table.file")
         unknown = sorted(set(table.settings) - set(TABLE_SETTINGS))
         if unknown:

@@ -4,7 +4,7 @@ Coefficients per speed default to the MSU thesis Table 4 (for the speeds it list
 ``beta``, ``gamma`` (one per speed) or ``histories`` (one wear-rate CSV per speed, header
 ``hours,wear_rate_m_per_h``) to use others. With ``histories`` the coefficients are fitted
 (eqs. 5.18, 5.21-5.23) on the simulated cycle of each speed. ``coefficients = "average"``
-(default, as the seed evaluates Figs. 5.6-5.7) applies one set, the average over the speeds, at
+(default, as the thesis evaluates Figs. 5.6-5.7) applies one set, the average over the speeds, at
 every speed; ``"per_speed"`` each speed's own set.
 """
 
@@ -27,7 +27,7 @@ class RunningInWearSection(Model):
     )
     coefficients: Literal["average", "per_speed"] = Field(
         "average",
-        description="one average set at every speed (the seed's evaluation) or each speed's own",
+        description="one average set at every speed (the thesis' evaluation) or each speed's own",
     )
     alpha: list[NonNegativeFloat] | None = Field(
         None, description="running-in specific wear rate per speed [m^2/N]"

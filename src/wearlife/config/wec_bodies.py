@@ -24,6 +24,7 @@ from wearlife.config.bodies import (
     check_bodies,
 )
 from wearlife.config.long_term import ReliabilitySection
+from wearlife.config.paths import case_file_path
 from wearlife.config.record import WearSection
 from wearlife.config.wec import WecLongTermSection, check_long_term
 from wearlife.config.wec_linear import (
@@ -74,9 +75,13 @@ class WecBodiesCase(Model):
         check_bodies(self.multibody)
         self.stops()
         bodies = [
-            b
-            if Path(b.hydrodynamics).expanduser().is_absolute()
-            else b.model_copy(update={"hydrodynamics": str((folder / b.hydrodynamics).resolve())})
+            b.model_copy(
+                update={
+                    "hydrodynamics": str(
+                        case_file_path(b.hydrodynamics, folder, "bodies.hydrodynamics")
+                    )
+                }
+            )
             for b in self.bodies
         ]
         return self.model_copy(update={"bodies": bodies})

@@ -14,6 +14,7 @@ from typing import Annotated, Any, Literal, Self
 from pydantic import Field, ValidationInfo, field_validator, model_validator
 
 from wearlife.config.base import CaseMeta, Model, NonNegativeFloat, PositiveFloat
+from wearlife.config.paths import case_file_path
 from wearlife.config.record import WearSection
 from wearlife.dynamics.end_stops import EndStops
 from wearlife.wec.end_stops import CUSHION_LENGTH, DEFAULT_DAMPING
@@ -151,9 +152,10 @@ class BuoySection(Model):
 
     def resolve_paths(self, folder: Path) -> Self:
         """The section with ``hydrodynamics`` made absolute against the case's folder."""
-        if self.hydrodynamics is None or Path(self.hydrodynamics).expanduser().is_absolute():
+        if self.hydrodynamics is None:
             return self
-        return self.model_copy(update={"hydrodynamics": str(folder / self.hydrodynamics)})
+        path = case_file_path(self.hydrodynamics, folder, "buoy.hydrodynamics")
+        return self.model_copy(update={"hydrodynamics": str(path)})
 
 
 class PtoSection(Model):

@@ -2,7 +2,7 @@
 
 crank kinematics -> cylinder pressure (fitted or measured) -> ring-pack gas flow (periodic)
 -> fire-ring motion in its groove (pressure behind the ring) -> liner temperature and oil
-viscosity at the ring -> oil film (Reynolds + load balance) -> mixed friction, by the seed's rule
+viscosity at the ring -> oil film (Reynolds + load balance) -> mixed friction, by the thesis' rule
 or by load sharing (:mod:`wearlife.tribology.mixed_friction`).
 
 :func:`simulate_cycle` is the interface the running-in wear model consumes (:class:`CycleResult`).
@@ -82,12 +82,12 @@ class FilmTemperature:
 
     .. math:: T_{film} = (1 - w)\,T_{liner}(x) + w\,T_{ring}
 
-    The seed takes the viscosity at the liner temperature (w = 0, the MSU thesis Sec. 4.3: "the
+    The thesis takes the viscosity at the liner temperature (w = 0, the MSU thesis Sec. 4.3: "the
     cylinder bore temperatures at the ring locations"). The oil in the film is sheared
     between the liner and the hotter ring face (the top groove at 210 degC in Table 1 against
     124-159 degC on the liner near TDC). The film is micrometres thick, so its temperature
     lies between the two walls'; w = 0.5, the mean of the walls, is this code's default
-    (an assumption, not from the seed).
+    (an assumption, not from the thesis).
 
     Attributes
     ----------
@@ -255,7 +255,7 @@ class CycleResult:
     def wear_friction_force(self) -> np.ndarray:
         """Friction whose work wears the ring [N].
 
-        All of it under the seed's rule (eq. 5.13); the asperity (boundary) part under load
+        All of it under the thesis' rule (eq. 5.13); the asperity (boundary) part under load
         sharing: the film's shear carries no metal contact and wears nothing (as eq. 5.15
         takes the hydrodynamic film to wear nothing).
         """

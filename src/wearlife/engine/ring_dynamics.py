@@ -8,13 +8,13 @@ top flank, c the side clearance. The downward force on the ring (eqs. 3.39-3.41)
 with s the piston position (positive down, :mod:`wearlife.engine.kinematics`). Sign note: the
 seed prints ``+ m_r a_p``; in the piston's frame the inertia (d'Alembert) force is
 -m_r a_p, which lifts the ring to the top flank near TDC where the piston decelerates upward,
-as the seed's Figs. 3.9-3.12 show. Groove oil damping and wall friction are neglected, as in the
+as the thesis' Figs. 3.9-3.12 show. Groove oil damping and wall friction are neglected, as in the
 seed. The ring moves freely between the flanks (m_r z'' = -F) and stops, without rebound, on
 the flank it hits, staying there while F presses it on.
 
 Pressure behind the ring: P1 when it seats on the bottom flank (the groove's back is open to
 the cylinder above), P2 on the top flank, and linear in z/c while it is in transit (an
-assumption: the seed only gives the two seated states).
+assumption: the thesis only gives the two seated states).
 """
 
 from __future__ import annotations

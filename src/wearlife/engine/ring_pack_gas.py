@@ -17,7 +17,7 @@ the un-choked expression has its maximum at x_c. Pressures follow (eqs. 3.33-3.3
           \\frac{dP_3}{dt} = \\frac{R T_3}{V_3}(\\dot m_2 - \\dot m_3)
 
 marched with the trapezoidal predictor-corrector of eqs. 3.35-3.36 around the 720-degree cycle
-and repeated until the cycle is periodic. The seed writes the rates per crank angle
+and repeated until the cycle is periodic. The thesis writes the rates per crank angle
 (d/d theta = (1/omega) d/dt); this module works in time.
 """
 

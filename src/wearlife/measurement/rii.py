@@ -6,7 +6,7 @@ A ring face is implanted with a radionuclide (e.g. 22Na, 7Be) uniformly to a dep
 :math:`d_0`; the gamma rays are counted through the liner before and after running, and the
 lost activity is the worn depth. SI inside: activity in becquerel [Bq = 1/s], times in seconds,
 depths in metres; the branching ratio (gammas per decay) and the detector efficiency are
-fractions in (0, 1] (the seed writes "y (%)" but its constants only hold for fractions).
+fractions in (0, 1] (the thesis writes "y (%)" but its constants only hold for fractions).
 
 Equations as reconstructed from the OCR:
 
@@ -15,14 +15,14 @@ Equations as reconstructed from the OCR:
 * (A.4) particles to implant. The activity of :math:`N` nuclei is :math:`A = \\lambda N`
   whatever the branching ratio, so :math:`N = A/\\lambda = A\\,t_{1/2}/\\ln 2
   = 5.34\\times10^{4}\\,\\alpha[\\mu Ci]\\,t_{1/2}[s]` (implemented); :math:`y` enters only the
-  gammas counted (A.5). The seed prints :math:`N = R/\\lambda = 5.34\\times10^{4}\\,y\\,\\alpha\\,
+  gammas counted (A.5). The thesis prints :math:`N = R/\\lambda = 5.34\\times10^{4}\\,y\\,\\alpha\\,
   t_{1/2}`, dividing the *gamma* rate R of (A.3) by :math:`\\lambda`: that undercounts the
   nuclei by the factor :math:`y` (1 µCi of 7Be, y = 0.1044, :math:`t_{1/2}` = 53.22 d: 2.45e11
   nuclei, the printed formula 2.56e10). :func:`particles_as_printed` gives the printed value
   for comparison.
 * (A.5) mean count rate :math:`C_m = \\varepsilon\\,3.7\\times10^4\\,y\\,\\alpha` [counts/s].
 * (A.6) counting time :math:`t_d = C_d / C_m = C_d / (3.7\\times10^{4}\\,y\\,\\alpha\\,
-  \\varepsilon)`. The seed prints the constant as :math:`2.70\\times10^{5}`; the mantissa is
+  \\varepsilon)`. The thesis prints the constant as :math:`2.70\\times10^{5}`; the mantissa is
   :math:`1/3.7 = 0.270`, and :math:`1/(3.7\\times10^4) = 2.70\\times10^{-5}` s µCi: the sign of
   the exponent is lost (with :math:`10^{5}`, 10^4 counts at 1 µCi and 1 % efficiency would
   take 8600 years instead of 27 s).
@@ -94,12 +94,12 @@ def particles_to_implant(activity: float, half_life: float) -> float:
 
     :math:`N = A / \\lambda = A\\,t_{1/2} / \\ln 2`: the activity (decays per second) of
     :math:`N` nuclei is :math:`\\lambda N` whatever share :math:`y` of the decays emits the
-    counted gamma (see the module docstring for the seed's printed form).
+    counted gamma (see the module docstring for the thesis' printed form).
 
     Parameters
     ----------
     activity : float
-        Activity limit :math:`A` [Bq] (the seed's :math:`\\alpha` µCi times 3.7e4 Bq/µCi).
+        Activity limit :math:`A` [Bq] (the thesis' :math:`\\alpha` µCi times 3.7e4 Bq/µCi).
     half_life : float
         Half-life :math:`t_{1/2}` [s].
     """
@@ -108,7 +108,7 @@ def particles_to_implant(activity: float, half_life: float) -> float:
 
 
 def particles_as_printed(activity: float, half_life: float, branching_ratio: float) -> float:
-    """Eq. (A.4) as the seed prints it, :math:`N = y A / \\lambda` (``y`` times too few).
+    """Eq. (A.4) as the thesis prints it, :math:`N = y A / \\lambda` (``y`` times too few).
 
     Kept to report beside :func:`particles_to_implant`; not used for any result.
     """

@@ -72,7 +72,7 @@ def mean_wear_rate_vs_hours(ds: xr.Dataset) -> Figure:
 
 
 def coefficient_comparison(table: dict) -> Figure:
-    """Table 4: alpha, beta, gamma per speed against the seed's average +- error."""
+    """Table 4: alpha, beta, gamma per speed against the thesis' average +- error."""
     fig = Figure(figsize=(10.0, 3.2), layout="constrained")
     axes = fig.subplots(1, 3)
     speeds = table["speeds_rpm"]

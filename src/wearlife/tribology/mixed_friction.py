@@ -1,4 +1,4 @@
-"""Mixed lubrication of the ring: the seed's Stribeck blend and a load-sharing alternative.
+"""Mixed lubrication of the ring: the thesis' Stribeck blend and a load-sharing alternative.
 
 Two friction models (``[lubrication] friction_model``):
 
@@ -7,7 +7,7 @@ Two friction models (``[lubrication] friction_model``):
 Film parameter lambda = h_min / sigma with the composite roughness
 sigma = sqrt(sigma_ring^2 + sigma_bore^2). Boundary lubrication at or below lambda_b = 1,
 hydrodynamic at or above lambda_h = 5 (MSU thesis Table 1), mixed between with the metal-to-metal
-fraction alpha falling linearly in lambda (the seed only fixes the end points):
+fraction alpha falling linearly in lambda (the thesis only fixes the end points):
 
 .. math:: \\alpha = \\mathrm{clip}\\left(\\frac{\\lambda_h - \\lambda}{\\lambda_h - \\lambda_b},
           0, 1\\right),\\qquad f = \\alpha f_b + (1 - \\alpha) f_h

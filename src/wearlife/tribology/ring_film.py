@@ -16,7 +16,7 @@ integrates once to eq. 4.16 and twice to eq. 4.17,
 with p(0) = P_above, p(T_r) = P_below (eq. 4.18). The integrals are evaluated by the
 trapezoidal rule on a uniform grid (:func:`film_pressure`). Where p falls below the cavitation
 pressure the film ruptures; the half-Sommerfeld condition p = max(p, p_cav) is used for the load
-and the shear acts only in the full film (an assumption: the seed does not state one).
+and the shear acts only in the full film (an assumption: the thesis does not state one).
 
 Parabolic face (Table 1 "crown height", "crown offset"):
 h(x) = h_0 + delta ((x - x_c)/(T_r/2))^2, x_c = T_r/2 + offset, h_0 the minimum film.

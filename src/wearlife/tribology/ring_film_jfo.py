@@ -39,7 +39,7 @@ passes and are then frozen (a solve that still does not settle in ``MAX_ACTIVE_S
 is reported as an error). Each pass is one Thomas solve.
 
 Edges. Both edge nodes are oil reservoirs at the gas pressures (MSU thesis eq. 4.18, the
-flooded ring of the seed and of the half-Sommerfeld film), and a cavity that reaches an edge
+flooded ring of the thesis and of the half-Sommerfeld film), and a cavity that reaches an edge
 is open to that edge's gas, at max(p_gas, p_c). Limitation: a reservoir at the outlet edge
 (the liner slides out of the gap there) can feed oil back into the gap when the gas pressure
 across the ring drives it; an outlet that only borders gas made some cycle solves drain

@@ -5,8 +5,8 @@ m0 = integral S d omega = Hs^2 / 16.
 
 Period convention (Yang, Hals & Moan calls T2 the "mean wave period" without naming the moment):
 wearlife reads it by default as the mean period T01 = T1 = 2 pi m0/m1 (ISSC / ITTC form in
-T1), because the seed's published wave spectral peak, 0.5522 rad/s, fits T01 = 9 s (analytic
-peak 0.539 rad/s) far better than Tz = 9 s (0.496 rad/s), and because over the seed's band
+T1), because the paper's published wave spectral peak, 0.5522 rad/s, fits T01 = 9 s (analytic
+peak 0.539 rad/s) far better than Tz = 9 s (0.496 rad/s), and because over the paper's band
 0.25-2.25 rad/s a Tz reading cannot reproduce its own period within 2 % (the omega^-5 tail
 above 2.25 rad/s holds ~6 % of m2). ``period_definition = "T02"`` reads it as the mean
 zero-crossing period Tz = T02 = 2 pi sqrt(m0/m2) instead (the reference file's reading). For

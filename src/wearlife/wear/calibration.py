@@ -24,7 +24,7 @@ Two estimates are offered and reported side by side:
 * :func:`fit_schneider` — nonlinear least squares of eq. (5.18) (``scipy.optimize.curve_fit``)
   with the parameter covariance and Student-t confidence intervals on ``n - 3`` degrees of
   freedom;
-* :func:`point_schneider` — the seed's point mapping (its procedure, steps 1-3 after eq. 5.32):
+* :func:`point_schneider` — the thesis' point mapping (its procedure, steps 1-3 after eq. 5.32):
   the steady rate :math:`c` from the end of the history (quasi-static equilibrium), the
   running-in excess from its start, and the decay :math:`b` from the area under the excess
   (:math:`\\int (\\dot W - c)\\,dt = a/b`); no interval.
@@ -110,7 +110,7 @@ class SchneiderFit:
 
 @dataclass(frozen=True, kw_only=True)
 class CoefficientCalibration:
-    """Running-in coefficients of one speed, fitted and by the seed's point mapping.
+    """Running-in coefficients of one speed, fitted and by the thesis' point mapping.
 
     Attributes
     ----------
@@ -121,7 +121,7 @@ class CoefficientCalibration:
     std : dict
         Standard errors of the fitted coefficients [SI].
     point : RunningInCoefficients
-        The seed's point mapping (:func:`point_schneider`, then eqs. 5.21-5.23).
+        The thesis' point mapping (:func:`point_schneider`, then eqs. 5.21-5.23).
     schneider_fit, schneider_point : SchneiderFit
         The underlying (a, b, c) estimates.
     confidence : float
@@ -174,7 +174,7 @@ def _history(time: np.ndarray, rate: np.ndarray) -> tuple[np.ndarray, np.ndarray
 def point_schneider(
     time: np.ndarray, rate: np.ndarray, *, tail_fraction: float = 0.25
 ) -> SchneiderFit:
-    """The seed's point estimate of (a, b, c) from a wear-rate history (no interval).
+    """The thesis' point estimate of (a, b, c) from a wear-rate history (no interval).
 
     :math:`c` = mean rate over the last ``tail_fraction`` of the samples (steady state);
     the excess at the first sample :math:`e_0 = \\dot W(t_0) - c`;

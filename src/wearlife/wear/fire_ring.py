@@ -90,11 +90,11 @@ class CycleLike(Protocol):
 def coefficient_table(
     coefficients: Mapping[int, RunningInCoefficients] = TABLE4,
 ) -> dict:
-    """Table 4 and its averages: per speed, recomputed mean and spread, the seed's row.
+    """Table 4 and its averages: per speed, recomputed mean and spread, the thesis' row.
 
-    The seed's errors (5.7, 1.0, 1.4) lie near the population standard deviation of the four
-    speeds (6.3, 1.1, 1.5); both spreads are reported with the seed's numbers beside them, and
-    each speed is flagged inside/outside the seed's band mean +- error.
+    The thesis' errors (5.7, 1.0, 1.4) lie near the population standard deviation of the four
+    speeds (6.3, 1.1, 1.5); both spreads are reported with the thesis' numbers beside them, and
+    each speed is flagged inside/outside the thesis' band mean +- error.
     """
     speeds = sorted(coefficients)
     out: dict = {"speeds_rpm": speeds, "per_speed": {}, "average": {}}
@@ -222,7 +222,7 @@ def _coefficients_for(
     return _lookup(speed, coefficients, "wear.alpha")
 
 
-#: ``[wear] coefficients``: the seed evaluates every speed with the average row of Table 4.
+#: ``[wear] coefficients``: the thesis evaluates every speed with the average row of Table 4.
 COEFFICIENT_MODES = ("average", "per_speed")
 
 
@@ -299,11 +299,11 @@ def diesel_wear(
     coefficients : mapping
         Speed [rpm] -> running-in coefficients (default: the MSU thesis Table 4).
     mode : {"average", "per_speed"}
-        ``average`` (the seed's evaluation): every speed uses one set, Table 4's average row
+        ``average`` (the thesis' evaluation): every speed uses one set, Table 4's average row
         (or the mean of the per-speed sets); ``per_speed``: each speed its own set.
     calibrated_on : mapping, optional
         Speed [rpm] -> wear integrals of the friction work ``coefficients`` were calibrated on
-        (Table 4: the seed's friction rule on the same cycles). When the cycles carry another
+        (Table 4: the thesis' friction rule on the same cycles). When the cycles carry another
         friction model, each speed's coefficients are recalibrated onto it so that both
         reproduce the same measured wear-rate history (:func:`wearlife.wear.calibration.
         recalibrate`), before averaging; the summary then has a ``recalibration`` block.
@@ -497,7 +497,7 @@ def wear_from_case(
     """The wear block of a validated ``diesel`` case from its simulated cycles.
 
     ``resolve`` turns a path in the case file into an absolute path
-    (``LoadedCase.resolve``). ``calibrated_on``: the seed-rule wear integrals of the same
+    (``LoadedCase.resolve``). ``calibrated_on``: the thesis-rule wear integrals of the same
     cycles when they carry another friction model (see :func:`diesel_wear`);
     ``uncertainty=False`` skips the Monte Carlo block.
     """

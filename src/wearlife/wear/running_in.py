@@ -283,7 +283,7 @@ def wear_friction(cycle: object) -> np.ndarray:
     """The friction of a cycle record whose work wears the ring [N].
 
     ``wear_friction_force`` where the record names one (the engine model's load-sharing
-    friction: its asperity part), else ``friction_force`` (the seed's eq. 5.13).
+    friction: its asperity part), else ``friction_force`` (the thesis' eq. 5.13).
     """
     return getattr(cycle, "wear_friction_force", cycle.friction_force)
 

@@ -2,7 +2,7 @@
 
 The coefficients come from Schneider's (a, b, c) and the modelled cycle through eqs.
 (5.21)-(5.23), :math:`\\alpha = a\\pi D_r T_r/(F_f U_p)`, :math:`\\beta = b/U_p`,
-:math:`\\gamma = c\\pi D_r T_r/(F_f U_p)`. The seed propagates the input errors linearly with
+:math:`\\gamma = c\\pi D_r T_r/(F_f U_p)`. The thesis propagates the input errors linearly with
 absolute values (eqs. 5.24-5.26, worst case); since every input enters as a power of +-1 the
 relative form is a plain sum, eqs. (5.27)-(5.29):
 
@@ -18,7 +18,7 @@ so +-10 % on every input gives +-0.5, +-0.2, +-0.5 (eqs. 5.30-5.32). (The OCR pr
 denominator of eq. 5.28 as "Up" and loses the signs; the dimensions fix them.)
 
 Here the same propagation is done generally (:func:`linearised`: log-sensitivities by central
-differences, worst-case sum as in the seed and root-sum-square for independent errors) and by
+differences, worst-case sum as in the thesis and root-sum-square for independent errors) and by
 Monte Carlo (:func:`monte_carlo`, seeded numpy generator, normal or uniform relative errors),
 for the coefficients and for the worn width they predict after a number of hours. For small
 input errors the Monte Carlo standard deviation equals the root-sum-square of the linearised
@@ -162,7 +162,7 @@ class Linearised:
     sensitivity : dict
         Input name -> :math:`\\partial \\ln f / \\partial \\ln x` for every output.
     worst_case : numpy.ndarray
-        :math:`\\sum_i |S_i|\\,r_i`, the seed's linear (absolute-value) sum [relative].
+        :math:`\\sum_i |S_i|\\,r_i`, the thesis' linear (absolute-value) sum [relative].
     rss : numpy.ndarray
         :math:`\\sqrt{\\sum_i (S_i r_i)^2}`, the standard deviation for independent errors of
         standard deviation :math:`r_i` [relative].
@@ -246,7 +246,7 @@ def monte_carlo(
     """Sample every input as :math:`x_0 (1 + r\\,\\xi)` and evaluate ``model`` on all at once.
 
     ``distribution="normal"``: :math:`\\xi \\sim N(0, 1)` (r is a standard deviation);
-    ``"uniform"``: :math:`\\xi \\sim U(-1, 1)` (r is a bound, as the seed's +-10 %).
+    ``"uniform"``: :math:`\\xi \\sim U(-1, 1)` (r is a bound, as the thesis' +-10 %).
     """
     x0 = {k: float(v) for k, v in nominal.items()}
     r = _relative(relative, names=tuple(x0))
@@ -280,7 +280,7 @@ def propagate(
 ) -> dict:
     """Linearised (seed) and Monte Carlo uncertainty of alpha, beta, gamma and the worn width.
 
-    Every calibration input gets the relative error ``relative``: as a bound for the seed's
+    Every calibration input gets the relative error ``relative``: as a bound for the thesis'
     worst case and the uniform Monte Carlo, as a standard deviation for the root-sum-square and
     the normal Monte Carlo. Returns a JSON-ready dict keyed by output
     (``alpha, beta, gamma, worn_width``).
