@@ -12,13 +12,14 @@ from pathlib import Path
 import pytest
 import typer.main
 
-from short_cases import EXAMPLES, short_case
+from short_cases import EXAMPLES
 from wearlife.cli import main
 from wearlife.cli.commands import COMMANDS, load
 
 ROOT = Path(__file__).resolve().parents[1]
 JARGON = re.compile(
-    r"\bseed[ _-]?[12]\b|\bseed[12]|\bthe seed(?!s| of|\s*\d)|\bissues?\b|\.\./shared|/work/"
+    r"\bseed[ _-]?[12]\b|\bseed[12]|\bthe seed(?!s| of|\s*\d)"
+    r"|(?<!-)\bseed (figs?|tables?|eqs?|sec)\.?\s*\(?\d|\bissues?\b|\.\./shared|/work/"
     r"|shared/reference|/home/|/tmp/",
     re.IGNORECASE,
 )
@@ -43,6 +44,7 @@ def _hits(text: str, where: str) -> list[str]:
 
 def test_the_pattern_finds_nicknames_and_spares_random_seeds():
     for bad in (
+        "seed Fig. 10",
         "seed 1 eq. 24",
         "Seed 2's Table 4",
         "seed1_comparison",
@@ -50,7 +52,14 @@ def test_the_pattern_finds_nicknames_and_spares_random_seeds():
         "as the seed evaluates it",
     ):
         assert JARGON.search(bad), bad
-    for good in ("phase seed 2026", "seed = 7", "ten seeds", "seed 12", "the seed of the phases"):
+    for good in (
+        "phase seed 2026",
+        "seed = 7",
+        "ten seeds",
+        "seed 12",
+        "the ten-seed table",
+        "the seed of the phases",
+    ):
         assert not JARGON.search(good), good
 
 
@@ -81,16 +90,26 @@ def test_no_internal_words_in_the_help_of_any_command(capsys):
     assert hits == [], "\n".join(hits)
 
 
-RUNNABLE = sorted(p.name for p in EXAMPLES.glob("*.toml"))
+def _shortened(name: str, folder: Path) -> Path:
+    """The example ``name`` with its 1500 s records cut to 200 s (statistics over 50-200 s)."""
+    text = (EXAMPLES / name).read_text()
+    if "duration = 1500.0" in text:
+        text = re.sub(r"duration = 1500\.0", "duration = 200.0", text)
+        text = re.sub(r"window = \[200\.0, 1[45]00\.0\]", "window = [50.0, 200.0]", text)
+        text = text.replace("fit_interval = 200.0", "fit_interval = 50.0")
+    path = folder / name
+    path.write_text(text)
+    return path
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", RUNNABLE)
+@pytest.mark.parametrize("name", sorted(p.name for p in EXAMPLES.glob("*.toml")))
 def test_no_internal_words_in_what_running_an_example_prints(name, tmp_path, capsys):
-    case = short_case(EXAMPLES / name, tmp_path)
     out = tmp_path / "out"
-    assert main(["run", str(case), "-o", str(out)]) == 0
+    assert main(["run", str(_shortened(name, tmp_path)), "-o", str(out)]) == 0
     captured = capsys.readouterr()
-    hits = _hits(captured.out + captured.err, name)
-    hits += _hits((out / "summary.json").read_text(), f"{name} summary.json")
+    printed = captured.out + captured.err + (out / "summary.json").read_text()
+    for own in (str(tmp_path), str(ROOT)):  # the user's own folders are not jargon
+        printed = printed.replace(own, "<folder>")
+    hits = _hits(printed, name)
     assert hits == [], "\n".join(hits)

@@ -372,7 +372,7 @@ def run(loaded: LoadedCase) -> CaseResult:
         "wear": {k: v for k, v in wear.summary.items() if k != "speeds"},
         "friction_models": _friction_models(loaded, engine, results, wear, thesis_work),
         "notes": {
-            "power": "brake_power_kW = BMEP V_D N/120 (four stroke, N rev/min). Seed Table 3's "
+            "power": "brake_power_kW = BMEP V_D N/120 (four stroke, N rev/min). Thesis' Table 3 "
             "power is reproduced by brake_power_table3_convention_kW, which uses its N_max "
             "column = pi N/120 in place of N/60: a factor pi/2 = 1.571 above the four-stroke "
             "relation.",
@@ -411,7 +411,7 @@ def run(loaded: LoadedCase) -> CaseResult:
 
 
 def _table(speeds: dict[str, dict], cfg: DieselCase) -> list[tuple[str, float, float | None]]:
-    """Rows for the CLI: per speed pressures and power beside seed Table 3, and ring wear.
+    """Rows for the CLI: per speed pressures and power beside the thesis Table 3, and ring wear.
 
     The wear rows are the worn width after the stated hours and the life to the worn-width
     limit (inf where the limit is not reached within ``wear.max_hours``).

@@ -128,7 +128,7 @@ class LubricationSection(Model):
     # -- friction law of the ring (tribology.mixed_friction) --
     friction_model: Literal["thesis", "load_sharing"] = Field(
         "thesis",
-        description="thesis: f_b on the whole radial load, blended in lambda (seed eq. 4.26); "
+        description="thesis: f_b on the whole radial load, blended in lambda (thesis eq. 4.26); "
         "load_sharing: f_b on the Greenwood-Tripp asperity load plus the film's shear",
     )
 

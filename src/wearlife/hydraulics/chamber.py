@@ -7,7 +7,7 @@ Each chamber's state is its oil *mass* expressed as a volume at the reference de
 .. math:: P = \beta \ln(U / V), \qquad \dot U = Q_{net}
 
 with V the geometric chamber volume. Differentiating, :math:`\dot P = \beta(Q_{net} V/U - \dot
-V)/V`, i.e. seed eq. (8) with the net flow measured at the chamber's own density; the
+V)/V`, i.e. Yang, Hals & Moan eq. (8) with the net flow measured at the chamber's own density; the
 formulation conserves oil mass exactly (the sum of all U and accumulator oil volumes is a
 linear invariant of the network, which the BDF2 solver of :mod:`wearlife.wec.solver`
 preserves to round-off).

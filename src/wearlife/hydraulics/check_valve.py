@@ -151,7 +151,7 @@ def laminar_slope(valve: CheckValve, rho: float, nu: float) -> float:
 def valve_characteristic(
     valve: CheckValve, pressure_drop: np.ndarray, *, rho: float, nu: float
 ) -> dict[str, np.ndarray]:
-    """Two-way flow of eq. 11 (unregularised) and eq. 12 over ``pressure_drop`` [Pa] (seed Fig. 4).
+    """Two-way flow of eqs. 11 (unregularised) and 12 over ``pressure_drop`` [Pa] (their Fig. 4).
 
     Returns ``{"pressure_drop", "orifice", "borutzky"}`` in Pa and m³/s.
     """

@@ -15,7 +15,7 @@ from wearlife.plots import single_axes
 
 
 def wear_rate_over_cycle(ds: xr.Dataset) -> Figure:
-    """Worn-width rate over one cycle per speed, new and run-in ring (seed figs. 5.2-5.5)."""
+    """Worn-width rate over one cycle per speed, new and run-in ring (thesis Figs. 5.2-5.5)."""
     speeds = ds["speed"].values
     cols = 2 if speeds.size > 1 else 1
     rows = int(np.ceil(speeds.size / cols))
@@ -41,7 +41,7 @@ def wear_rate_over_cycle(ds: xr.Dataset) -> Figure:
 
 
 def worn_width_vs_hours(ds: xr.Dataset, limit: float) -> Figure:
-    """Accumulated worn width vs engine hours per speed, with the limit (seed fig. 5.6)."""
+    """Accumulated worn width vs engine hours per speed, with the limit (the thesis fig. 5.6)."""
     fig, ax = single_axes(8.0, 4.0)
     h = ds["engine_hours"].values
     for i, n in enumerate(ds["speed"].values):
@@ -58,7 +58,7 @@ def worn_width_vs_hours(ds: xr.Dataset, limit: float) -> Figure:
 
 
 def mean_wear_rate_vs_hours(ds: xr.Dataset) -> Figure:
-    """Cycle-mean worn-width rate vs engine hours per speed (seed fig. 5.7)."""
+    """Cycle-mean worn-width rate vs engine hours per speed (the thesis fig. 5.7)."""
     fig, ax = single_axes(8.0, 4.0)
     h = ds["engine_hours"].values
     for i, n in enumerate(ds["speed"].values):

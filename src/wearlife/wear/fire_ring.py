@@ -1,7 +1,7 @@
 """Fire-ring wear of the Diesel case: from one cycle per speed to wear over engine hours.
 
 cycle per speed (U_p, F_f, lambda) -> per-cycle integrals -> running-in law with Table 4
-coefficients -> wear rate over one cycle (seed figs. 5.2-5.5), worn width and mean rate vs
+coefficients -> wear rate over one cycle (thesis Figs. 5.2-5.5), worn width and mean rate vs
 hours (figs. 5.6-5.7), time to a worn-width limit, coefficient table (Table 4) and the
 uncertainty of alpha, beta, gamma and of the wear (eqs. 5.24-5.32).
 

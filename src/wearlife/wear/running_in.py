@@ -190,7 +190,7 @@ def worn_width_rate_over_cycle(
     sliding_distance: float = 0.0,
     lambda_hydrodynamic: float = LAMBDA_HYDRODYNAMIC,
 ) -> np.ndarray:
-    """Instantaneous worn-width rate over a cycle, eq. (5.20) [m/s] (seed figs. 5.2-5.5).
+    """Instantaneous worn-width rate over a cycle, eq. (5.20) [m/s] (thesis Figs. 5.2-5.5).
 
     Parameters
     ----------
