@@ -126,6 +126,63 @@ VARIABLE_ATTRIBUTES: dict[str, tuple[str, str]] = {
     "mean_worn_width_rate": ("m s-1", "cycle-mean fire-ring worn-width rate"),
 }
 
+#: summary key -> unit of the numbers ``wearlife run`` prints ("1": dimensionless), the units of
+#: docs/outputs.md; ``statistics.<quantity>.<moment>`` keys follow :data:`_MOMENT_UNITS`.
+SUMMARY_UNITS: dict[str, str] = {
+    "hydro.added_mass_inf": "kg",
+    "hydro.fit_frequency_error": "1",
+    "hydro.fit_time_error": "1",
+    "hydro.mass": "kg",
+    "hydro.radiation_order": "1",
+    "hydro.radius": "m",
+    "hydro.stiffness": "N/m",
+    "life.allowed_wear": "m",
+    "life.hours": "h",
+    "life.running_in_hours": "h",
+    "life.seconds": "s",
+    "life.sliding_speed_used": "m/s",
+    "life.wear_rate_m_per_h": "m/h",
+    "motion.pto_power_mean": "W",
+    "motion.spectral_peak": "rad/s",
+    "sliding.amplitude_threshold": "m",
+    "sliding.distance_rate": "m/s",
+    "sliding.fit_confidence": "1",
+    "sliding.fit_speed": "m/s",
+    "sliding.mean_abs_velocity": "m/s",
+    "sliding.mean_amplitude": "m",
+    "sliding.mean_frequency": "1/s",
+    "sliding.mean_speed": "m/s",
+    "sliding.sliding_distance": "m",
+    "sliding.turning_points": "1",
+    "spectral_peaks.motion": "rad/s",
+    "spectral_peaks.wave": "rad/s",
+    "wear.contact_pressure": "Pa",
+    "wear.depth_over_window": "m",
+    "wear.wear_coefficient": "m^2/N",
+    "wear.wear_rate_m_per_s": "m/s",
+}
+
+#: Unit of each quantity whose sample moments a summary holds (``statistics.<quantity>``).
+_QUANTITY_UNITS = {
+    "position": "m",
+    "velocity": "m/s",
+    "speed": "m/s",
+    "normal_force": "N",
+    "wave_elevation": "m",
+}
+_DIMENSIONLESS_MOMENTS = frozenset({"skewness", "kurtosis", "cov"})
+
+
+def summary_unit(key: str) -> str | None:
+    """Unit of the summary number ``key`` (dotted path), None if the registry has none."""
+    if key in SUMMARY_UNITS:
+        return SUMMARY_UNITS[key]
+    parts = key.split(".")
+    if len(parts) == 3 and parts[0] in {"statistics", "motion"} and parts[1] in _QUANTITY_UNITS:
+        return "1" if parts[2] in _DIMENSIONLESS_MOMENTS else _QUANTITY_UNITS[parts[1]]
+    return None
+
+
 #: ``long_name`` of the motion variables of a buoy case (``wec``, ``wec_linear``), whose
 #: position is the heave of the buoy, which the PTO piston (and its seal) follows.
 HEAVE_LONG_NAMES: dict[str, str] = {

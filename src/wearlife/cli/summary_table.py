@@ -16,7 +16,7 @@ from rich.table import Table
 
 from wearlife import published
 from wearlife.config import LoadedCase
-from wearlife.results import CaseResult
+from wearlife.results import CaseResult, summary_unit
 
 
 def print_summary(console: Console, err: Console, loaded: LoadedCase, result: CaseResult) -> None:
@@ -39,7 +39,7 @@ def print_summary(console: Console, err: Console, loaded: LoadedCase, result: Ca
         table.add_column("diff.", justify="right")
         table.add_column("band", justify="right")
     for name, value, ref in rows:
-        label = published.LABELS.get(name, name) if with_reference else name
+        label = published.LABELS.get(name, name) if with_reference else labelled(name)
         cells = [escape(label), f"{value:.4g}" if with_reference else f"{value:.6g}"]
         if with_reference:
             cells += (
@@ -61,6 +61,14 @@ def print_summary(console: Console, err: Console, loaded: LoadedCase, result: Ca
             highlight=False,
         )
     _warn_stroke(err, loaded, result)
+
+
+def labelled(key: str) -> str:
+    """``key [unit]`` from the summary-unit registry (``[-]`` for a dimensionless number)."""
+    unit = summary_unit(key)
+    if unit is None:
+        return key
+    return f"{key} [{'-' if unit == '1' else unit}]"
 
 
 def _warn_stroke(err: Console, loaded: LoadedCase, result: CaseResult) -> None:
