@@ -8,6 +8,10 @@ whole case shows, before any work:
   value, and would overflow or underflow in the models (Hs = 1e308, K = 1e-320);
 * **plausible ranges** of the sea state and the buoy (:data:`RANGES`): significant wave height,
   wave periods, hemisphere radius, Archard coefficient;
+* **typical ranges** (:data:`TYPICAL`): a contact pressure, allowed wear, wear coefficient,
+  sliding speed, wave height or period far outside what the quantity is in practice is
+  used, with a warning naming the unit the number would make sense in (6 for a pressure in
+  Pa reads as MPa);
 * **time resolution**: a time step must resolve the highest frequency of the synthesised wave
   spectrum, omega_max: with the shortest wave period T_min = 2 pi / omega_max, integrator steps
   (``solver.dt``, ``solver.excitation_dt``) must satisfy dt <= T_min / 20 and output samples
@@ -30,6 +34,7 @@ from __future__ import annotations
 import math
 import os
 import typing
+import warnings
 from collections.abc import Iterator
 from dataclasses import dataclass
 from typing import Any
@@ -58,6 +63,56 @@ RANGES: tuple[tuple[str, float, float, str], ...] = (
     ("radius", 0.1, 100.0, "m"),
     ("wear_coefficient", 1e-30, 1e-6, "m^2/N"),
 )
+
+#: (field name, low, high, unit, hint below, hint above): where the quantity lies in practice
+#: (seal contact pressures 0.01-500 MPa; allowed wear depths 0.1 um-10 mm; dimensional Archard
+#: coefficients of lubricated to severe dry wear 1e-21-1e-12 m^2/N, Yang, Hals & Moan use
+#: 1e-17; sliding speeds of seals 10 um/s-30 m/s; sea states of wave-energy sites). A number
+#: outside is accepted with a warning that says which unit it would make sense in.
+TYPICAL: tuple[tuple[str, float, float, str, str, str], ...] = (
+    (
+        "contact_pressure",
+        1e4,
+        5e8,
+        "Pa",
+        "a number this small reads as MPa or bar: 6 MPa is 6e6 Pa",
+        "check the unit (1 GPa = 1e9 Pa)",
+    ),
+    (
+        "allowed_wear",
+        1e-7,
+        1e-2,
+        "m",
+        "check the unit (1 um = 1e-6 m)",
+        "a number this large reads as mm: 0.2 mm is 2e-4 m",
+    ),
+    (
+        "wear_coefficient",
+        1e-21,
+        1e-12,
+        "m^2/N",
+        "check the unit (1 mm^3/(N m) = 1e-9 m^2/N)",
+        "a dimensionless Archard coefficient k is K = k / hardness [Pa]; 1 mm^3/(N m) = 1e-9 m^2/N",
+    ),
+    (
+        "sliding_speed",
+        1e-5,
+        30.0,
+        "m/s",
+        "check the unit (1 um/s = 1e-6 m/s)",
+        "a number this large reads as mm/s: 200 mm/s is 0.2 m/s",
+    ),
+    ("Hs", 0.1, 20.0, "m", "a number this small reads as cm or a height ratio", "check the unit"),
+    ("hs", 0.1, 20.0, "m", "a number this small reads as cm or a height ratio", "check the unit"),
+    ("T2", 2.0, 25.0, "s", "wave periods at sea are seconds long", "check the unit"),
+    ("Tp", 2.0, 25.0, "s", "wave periods at sea are seconds long", "check the unit"),
+    ("period", 1.0, 25.0, "s", "wave periods at sea are seconds long", "check the unit"),
+)
+
+
+class ImplausibleInputWarning(UserWarning):
+    """An input far outside what its quantity is in practice (likely a unit slip)."""
+
 
 #: Cost model [s per unit], whole run per integrator step, and per harmonic per sample of the
 #: random-phase synthesis. benchmarks/cost_model.py measured 2.3e-6 s of CPU per BDF2 step of
@@ -121,7 +176,26 @@ def check_plausible(path: str, value: float) -> float:
     for field, low, high, unit in RANGES:
         if name == field and not low <= value <= high:
             raise InputError(path, value, f"must lie in [{low:g}, {high:g}] {unit}")
+    warn_implausible(path, value)
     return value
+
+
+def warn_implausible(path: str, value: float) -> None:
+    """Warn (:class:`ImplausibleInputWarning`) for a value outside its :data:`TYPICAL` range.
+
+    The value is still used: a warning, not a refusal. ``path`` selects the range as in
+    :func:`check_plausible`.
+    """
+    name = path.rsplit(".", 1)[-1].lstrip("-").replace("-", "_")
+    for field, low, high, unit, below, above in TYPICAL:
+        if name == field and math.isfinite(value) and not low <= value <= high:
+            side = "below" if value < low else "above"
+            warnings.warn(
+                f"{path} = {value:g} {unit} is {side} the {low:g}-{high:g} {unit} this quantity "
+                f"has in practice: {below if value < low else above}; used as given",
+                ImplausibleInputWarning,
+                stacklevel=2,
+            )
 
 
 def _per_period(path: str) -> int:
