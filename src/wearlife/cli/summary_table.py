@@ -3,8 +3,9 @@
 * The published column (Yang, Hals & Moan, Table 1) appears only when the case is that
   paper's case (:func:`wearlife.published.differences` is empty), with a verdict per band;
   otherwise a note names what differs.
-* A ``wec`` run whose heave leaves the cylinder's half-stroke gets a warning: the model has no
-  end stops, so such a run is outside the PTO's range.
+* A ``wec`` run without ``[end_stops]`` whose heave leaves the cylinder's half-stroke gets a
+  warning: without that table the model has no end stops, so such a run is outside the PTO's
+  range.
 """
 
 from __future__ import annotations
@@ -72,8 +73,10 @@ def labelled(key: str) -> str:
 
 
 def _warn_stroke(err: Console, loaded: LoadedCase, result: CaseResult) -> None:
-    """Warn when a ``wec`` run's heave exceeded the cylinder's half-stroke."""
+    """Warn when a ``wec`` run without end stops exceeded the cylinder's half-stroke."""
     if loaded.kind != "wec" or "timeseries" not in result.datasets:
+        return
+    if loaded.config.end_stops is not None:
         return
     half = 0.5 * loaded.config.pto.cylinder.stroke
     peak = float(np.max(np.abs(result.datasets["timeseries"]["position"].values)))
@@ -81,7 +84,8 @@ def _warn_stroke(err: Console, loaded: LoadedCase, result: CaseResult) -> None:
         err.print(
             f"[yellow]warning:[/yellow] the heave reached {peak:.3g} m, beyond the half-stroke "
             f"{half:.3g} m of pto.cylinder.stroke = {2 * half:g} m: the piston would hit its "
-            "end stop, which the model does not have; results past it are not physical "
+            "end stop, which this case does not model (it has no end_stops table); results past "
+            "it are not physical "
             "(lower the sea state or lengthen the stroke)",
             highlight=False,
         )
