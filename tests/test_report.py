@@ -125,3 +125,26 @@ def test_report_renders_in_chromium(wec_run, tmp_path):
     match = re.search(r'data-images-ok="(\d+)"', dom.stdout)
     assert match, dom.stderr[-2000:]
     assert int(match.group(1)) == len(list(wec_run.glob("*.png"))) + 1
+
+
+def test_report_tables_carry_units_and_no_empty_rows_and_captions_say_what_is_shown(wec_run):
+    html = build_report(wec_run)
+    rows = re.findall(r"<tr><td>([^<]+)</td><td>([^<]*)</td><td>([^<]*)</td></tr>", html)
+    assert rows and all(value != "None" for _, value, _ in rows)
+    units = dict((key, unit) for key, _, unit in rows)
+    assert units["life.hours"] == "h" and units["life.allowed_wear"] == "m"
+    assert units["statistics.normal_force.mean"] == "N"
+    captions = re.findall(r"<figcaption>([^<]+)</figcaption>", html)
+    stems = {p.stem.replace("_", " ") for p in wec_run.glob("*.png")}
+    assert len(captions) == len(stems) + 1 and not stems & set(captions)
+
+
+def test_energy_budget_bars_carry_their_numbers(wec_run):
+    from wearlife.report.page import energy_figure
+
+    energy = json.loads((wec_run / "summary.json").read_text())["energy"]
+    ax = energy_figure(energy).axes[0]
+    labels = [t.get_text() for t in ax.texts]
+    assert len(labels) == len(ax.patches) and all(label.endswith(" W") for label in labels)
+    generator = float(labels[0].removesuffix(" W").replace(",", ""))
+    assert generator == pytest.approx(energy["generator_mean_power"], abs=0.5)

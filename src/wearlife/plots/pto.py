@@ -27,30 +27,31 @@ def normal_force(ds: xr.Dataset) -> Figure:
 
 
 def velocity_and_position(ds: xr.Dataset) -> Figure:
-    """Relative sliding velocity and ring position vs time, latched spans shaded (Figs 7–8)."""
-    fig = Figure(figsize=(9, 5.5), layout="constrained")
-    ax1, ax2 = fig.subplots(2, 1, sharex=True)
+    """Relative sliding velocity and ring position vs time (Figs 7–8).
+
+    With a ``latched`` variable, a thin third row below the two marks the latched spans, so the
+    shading covers no data.
+    """
+    latched = ds["latched"].values.astype(bool) if "latched" in ds else None
+    rows = 2 if latched is None else 3
+    ratios = [1.0, 1.0] if latched is None else [1.0, 1.0, 0.12]
+    fig = Figure(figsize=(9, 5.5 if latched is None else 6.0), layout="constrained")
+    axes = fig.subplots(rows, 1, sharex=True, gridspec_kw={"height_ratios": ratios})
+    ax1, ax2 = axes[0], axes[1]
     t = ds["time"].values
     ax1.plot(t, ds["velocity"].values, lw=0.6)
     ax1.set(ylabel="relative velocity [m/s]", title="ring velocity and position")
     ax2.plot(t, ds["position"].values, lw=0.6, color="tab:orange")
-    ax2.set(xlabel="time [s]", ylabel="position X [m]")
-    if "latched" in ds:
-        latched = ds["latched"].values.astype(bool)
-        for ax in (ax1, ax2):
-            ax.fill_between(
-                t,
-                0,
-                1,
-                where=latched,
-                transform=ax.get_xaxis_transform(),
-                color="0.85",
-                step="mid",
-                label="latched",
-            )
-        ax2.legend(loc="upper right")
+    ax2.set(ylabel="position X [m]")
     for ax in (ax1, ax2):
         ax.grid(alpha=0.3)
+    if latched is not None:
+        band = axes[2]
+        band.fill_between(t, 0.0, 1.0, where=latched, color="0.45", step="mid", lw=0)
+        band.set_ylim(0.0, 1.0)
+        band.set_yticks([])
+        band.set_ylabel("latched", rotation=0, ha="right", va="center")
+    axes[-1].set_xlabel("time [s]")
     return fig
 
 
@@ -66,7 +67,7 @@ def pressures(ds: xr.Dataset) -> Figure:
     ):
         ax.plot(t, ds[name].values / 1e6, style, lw=0.6, label=label)
     ax.set(xlabel="time [s]", ylabel="pressure [MPa]", title="PTO pressures")
-    ax.legend(loc="upper right")
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)  # off the data
     ax.grid(alpha=0.3)
     return fig
 

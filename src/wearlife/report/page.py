@@ -22,6 +22,7 @@ from matplotlib.figure import Figure
 from wearlife import __version__
 from wearlife.errors import InputError
 from wearlife.report import bond_graph
+from wearlife.results import summary_unit
 
 _STYLE = """
 body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222}
@@ -89,9 +90,43 @@ def _cell(value: Any) -> str:
     return escape(str(value))
 
 
-def _table(rows: list[tuple[str, Any]], header: tuple[str, str] = ("key", "value")) -> str:
-    body = "".join(f"<tr><td>{escape(k)}</td><td>{_cell(v)}</td></tr>" for k, v in rows)
-    return f"<table><tr><th>{header[0]}</th><th>{header[1]}</th></tr>{body}</table>"
+def _table(rows: list[tuple[str, Any]]) -> str:
+    """Rows ``quantity | value | unit`` (units from the summary-unit registry), no empty rows."""
+    body = "".join(
+        f"<tr><td>{escape(k)}</td><td>{_cell(v)}</td><td>{escape(_unit(k))}</td></tr>"
+        for k, v in rows
+        if v is not None
+    )
+    return f"<table><tr><th>quantity</th><th>value</th><th>unit</th></tr>{body}</table>"
+
+
+def _unit(key: str) -> str:
+    unit = summary_unit(key)
+    return "" if unit is None else ("-" if unit == "1" else unit)
+
+
+#: What each figure of a run folder shows (its caption; others are named by their file).
+CAPTIONS = {
+    "position_turning_points": "Position of the seal over time with the turning points of its "
+    "motion (the ends of each sliding stroke).",
+    "sliding_distance_fit": "Cumulative sliding distance over time and its linear fit, whose "
+    "slope is the mean sliding speed of the life.",
+    "amplitude_histogram": "Distribution of the motion amplitudes between turning points.",
+    "wear_depth": "Archard wear depth over time, extrapolated to the allowed wear.",
+    "velocity_position": "Sliding velocity and position of the piston ring; the bottom row "
+    "marks the spans when the latch holds the buoy.",
+    "pressures": "Pressures of the cylinder chambers and of the accumulators.",
+    "normal_force": "Normal force between the seal and the cylinder.",
+    "spectra": "Spectra of the wave elevation and of the heave, with their peaks.",
+    "valve_characteristic": "Check-valve flow against pressure drop: the orifice law and its "
+    "regularised form.",
+    "heave_motion": "Heave of the buoy over time.",
+    "wave_elevation": "Wave elevation at the buoy over time.",
+}
+
+
+def _caption(stem: str) -> str:
+    return CAPTIONS.get(stem, stem.replace("_", " "))
 
 
 def energy_figure(energy: dict[str, Any]) -> Figure:
@@ -106,10 +141,14 @@ def energy_figure(energy: dict[str, Any]) -> Figure:
     names = [n for n, _ in items]
     values = [v for _, v in items]
     colours = ["#2a7"] + ["#c44"] * (len(items) - 2) + ["#36c"]
-    ax.barh(range(len(items)), values, color=colours)
+    bars = ax.barh(range(len(items)), values, color=colours)
+    labels = [f"{v:,.0f} W" if abs(v) >= 10 else f"{v:.2g} W" for v in values]
+    ax.bar_label(bars, labels=labels, padding=3, fontsize=8)
     ax.set_yticks(range(len(items)), names)
     ax.invert_yaxis()
     ax.set_xscale("symlog", linthresh=1.0)
+    left, right = ax.get_xlim()
+    ax.set_xlim(left * 30 if left < -1 else left, right * 30)  # room for the labels
     ax.set_xlabel("mean power over the statistics window [W] (symmetric log scale)")
     ax.set_title("energy budget per component")
     ax.grid(axis="x", alpha=0.3)
@@ -127,7 +166,11 @@ def _run_sections(summary: dict[str, Any]) -> list[str]:
         bonds = bond_graph.bonds_from_energy(energy)
         out.append(
             "<h2>Energy budget</h2>"
-            + _png(_figure_png(energy_figure(energy)), "mean power per component")
+            + _png(
+                _figure_png(energy_figure(energy)),
+                "Mean power of each component over the statistics window: the generator (green), "
+                "the losses (red), storage and the power absorbed from the waves (blue).",
+            )
             + f'<p class="note">balance residual {energy["balance_residual"]:.2g} of the '
             "absorbed energy.</p>"
         )
@@ -189,8 +232,7 @@ def build_report(folder: str | Path) -> str:
     figures = sorted(root.glob("*.png"))
     if figures:
         sections.append(
-            "<h2>Figures</h2>"
-            + "".join(_png(p.read_bytes(), p.stem.replace("_", " ")) for p in figures)
+            "<h2>Figures</h2>" + "".join(_png(p.read_bytes(), _caption(p.stem)) for p in figures)
         )
     sections.append("<h2>Summary</h2>")
     for name, value in summary.items():
