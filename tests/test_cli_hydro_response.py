@@ -72,3 +72,13 @@ def test_bad_input_exits_2_with_one_line(extra, words, capsys):
     assert main([*ARGS, *extra]) == 2
     err = capsys.readouterr().err
     assert words in err and len(err.strip().splitlines()) == 1
+
+
+def test_table_headers_keep_their_units_whole(capsys):
+    assert (
+        main([*ARGS, "--between", "float", "spar", "--pto-damping", "1.2e6", "--period", "8"]) == 0
+    )
+    out = capsys.readouterr().out
+    for header in ("T [s]", "|x| float [m/m]", "|x| relative [m/m]", "phase [deg]"):
+        assert header in out, header
+    assert "power/a^2 [kW/m^2]" in out and "…" not in out

@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import io
 from dataclasses import dataclass
 
 import typer
 from rich.console import Console
+from rich.table import Table
 
 from wearlife import __version__
 
@@ -29,6 +31,19 @@ app = typer.Typer(
     rich_markup_mode=None,
     add_completion=False,
 )
+
+
+def print_table(console: Console, table: Table) -> None:
+    """Print ``table`` whole: wider than the console where its cells need it, no word cut."""
+    probe = Console(file=io.StringIO(), width=10_000, color_system=None)
+    probe.print(table)
+    natural = max(map(len, probe.file.getvalue().splitlines()), default=0)
+    width = console.width
+    console.width = max(width, natural)  # rich caps a print at the console's width
+    try:
+        console.print(table, crop=False)
+    finally:
+        console.width = width
 
 
 def _version(value: bool) -> None:

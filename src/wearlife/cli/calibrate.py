@@ -13,7 +13,7 @@ import typer
 from rich.markup import escape
 from rich.table import Table
 
-from wearlife.cli.app import app, console
+from wearlife.cli.app import app, console, print_table
 from wearlife.errors import InputError, check_positive
 from wearlife.results import dumps_strict
 from wearlife.wear.calibration import calibrate as calibrate_history
@@ -82,4 +82,4 @@ def calibrate(
             f"{getattr(cal.point, name):.4g}",
             f"+-{seed[name]:.2g} (relative)",
         )
-    console.print(table)
+    print_table(console, table)

@@ -7,9 +7,10 @@ from pathlib import Path
 
 import numpy as np
 import typer
+from rich.markup import escape
 from rich.table import Table
 
-from wearlife.cli.app import console
+from wearlife.cli.app import console, print_table
 from wearlife.cli.hydro import hydro_app
 from wearlife.config.bodies import FIXED
 from wearlife.errors import InputError, check_positive
@@ -88,16 +89,16 @@ def response(
         console.print_json(json.dumps({**head, "periods": rows}))
         return
     scale = "per unit wave amplitude" if height is None else f"H = {height:g} m"
-    table = Table(title=f"heave response, {path.name}, PTO {a}-{b}, {scale}")
-    table.add_column("T [s]", justify="right")
+    table = Table(title=escape(f"heave response, {path.name}, PTO {a}-{b}, {scale}"))
+    table.add_column(escape("T [s]"), justify="right")  # "[s]" would read as rich markup
     for body in [*names, "relative"]:
-        table.add_column(f"|x| {body} [{unit}]", justify="right")
-        table.add_column("phase [deg]", justify="right")
-    table.add_column("power [kW]" if height else "power/a^2 [kW/m^2]", justify="right")
+        table.add_column(escape(f"|x| {body} [{unit}]"), justify="right")
+        table.add_column(escape("phase [deg]"), justify="right")
+    table.add_column(escape("power [kW]" if height else "power/a^2 [kW/m^2]"), justify="right")
     for row in rows:
         cells = [f"{row['period']:g}"]
         for body in [*names, "relative"]:
             cells += [f"{row[body]['amplitude']:.4g}", f"{row[body]['phase_deg']:.1f}"]
         cells.append(f"{row['mean_power'] / 1e3:.4g}")
         table.add_row(*cells)
-    console.print(table)
+    print_table(console, table)

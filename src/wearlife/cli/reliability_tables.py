@@ -5,7 +5,7 @@ from __future__ import annotations
 from rich.markup import escape
 from rich.table import Table
 
-from wearlife.cli.app import console
+from wearlife.cli.app import console, print_table
 from wearlife.config.long_term import ReliabilitySection
 from wearlife.reliability.study import ReliabilityStudy
 
@@ -48,7 +48,7 @@ def _probabilities(study: ReliabilityStudy, spec: ReliabilitySection) -> None:
             _num(fm["probability"], ".4g") if fm["converged"] else "[red]not converged[/red]",
             _num(fm["beta"], ".4g"),
         )
-    console.print(table)
+    print_table(console, table)
     if capped:
         console.print(
             f"[bold red]warning: the Monte Carlo at t = {', '.join(f'{t:g}' for t in capped)} h "
@@ -78,7 +78,7 @@ def _budget(study: ReliabilityStudy, spec: ReliabilitySection) -> None:
             _num(row.get("importance"), ".3f"),
             escape(row["note"]),
         )
-    console.print(table)
+    print_table(console, table)
 
 
 def _maintenance(study: ReliabilityStudy) -> None:

@@ -16,6 +16,7 @@ from rich.markup import escape
 from rich.table import Table
 
 from wearlife import published
+from wearlife.cli.app import print_table
 from wearlife.config import LoadedCase
 from wearlife.results import CaseResult, summary_unit
 
@@ -53,7 +54,7 @@ def print_summary(console: Console, err: Console, loaded: LoadedCase, result: Ca
                 ]
             )
         table.add_row(*cells)
-    console.print(table)
+    print_table(console, table)
     if has_reference and differs:
         shown = ", ".join(differs[:4]) + (" ..." if len(differs) > 4 else "")
         console.print(

@@ -17,7 +17,7 @@ from rich.markup import escape
 from rich.table import Table
 
 from wearlife.cli import options
-from wearlife.cli.app import app, console
+from wearlife.cli.app import app, console, print_table
 from wearlife.cli.reliability_tables import print_reliability
 from wearlife.config import LoadedCase, load_case
 from wearlife.config.guards import check_cost
@@ -105,7 +105,7 @@ def _print_top(lt: LongTermLife, n: int) -> None:
             f"{row['contribution']:.1%}",
             "-" if contacts is None else f"{contacts:.3g}",
         )
-    console.print(table)
+    print_table(console, table)
 
 
 def _end_stops_caption(window: OperatingWindow) -> str:
@@ -135,7 +135,7 @@ def _print_window(window: OperatingWindow) -> None:
             f"{window.energy_share[mode]:.1%}",
             f"{window.wear_share[mode]:.1%}",
         )
-    console.print(table)
+    print_table(console, table)
 
 
 def _check_same_diagram(path: Path, diagram: ScatterDiagram) -> None:
