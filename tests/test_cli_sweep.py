@@ -183,3 +183,14 @@ def test_sweep_of_a_regular_wave_case_is_refused(tmp_path, capsys):
     err = capsys.readouterr().err.strip()
     assert "sea_state" in err and len(err.splitlines()) == 1, err
     assert not out.exists()
+
+
+def test_reliability_from_a_run_folder_says_it_is_no_sweep(tmp_path, capsys):
+    case = small_case(tmp_path)
+    run = tmp_path / "run"
+    run.mkdir()
+    (run / "summary.json").write_text(json.dumps({"case": {"kind": "wec"}, "life": {}}))
+    assert main(["reliability", str(case), "--from", str(run), "-o", str(tmp_path / "r")]) == 2
+    err = capsys.readouterr().err
+    assert "the output of a 'wec' run, not a sweep" in " ".join(err.split())
+    assert "scatter.csv" not in err and not (tmp_path / "r").exists()

@@ -334,6 +334,8 @@ def _check_sweep_kind(folder: Path, kind: str) -> None:
         swept = data["case"]["kind"]
     except (OSError, ValueError, KeyError, TypeError):
         return  # read_sweep names the unreadable folder
+    if "sweep" not in data:
+        return  # read_sweep says it is no sweep folder
     if swept != kind:
         raise InputError(
             "--from", str(folder), f"is a sweep of a {swept!r} case, not of this {kind!r} case"

@@ -318,6 +318,11 @@ def read_sweep(
         raise InputError(
             "--from", str(folder), "is not a finished sweep (no readable summary.json)"
         ) from None
+    if "sweep" not in summary or not (folder / SCATTER_FILE).is_file():
+        case = summary.get("case")
+        kind = case.get("kind") if isinstance(case, dict) else None
+        what = f"the output of a {kind!r} run, not a sweep" if kind else "not a sweep folder"
+        raise InputError("--from", str(folder), f"is {what} (made by wearlife sweep)")
     diagram = read_scatter(folder / SCATTER_FILE)
     seeds = int(summary.get("sweep", {}).get("seeds_per_state", 1))  # records the sweep used
     results = []
