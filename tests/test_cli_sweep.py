@@ -194,3 +194,16 @@ def test_reliability_from_a_run_folder_says_it_is_no_sweep(tmp_path, capsys):
     err = capsys.readouterr().err
     assert "the output of a 'wec' run, not a sweep" in " ".join(err.split())
     assert "scatter.csv" not in err and not (tmp_path / "r").exists()
+
+
+def test_end_stop_caption_counts_the_states_that_report_none():
+    from wearlife.cli.sweep import _end_stops_caption
+    from wearlife.reliability.operating_window import OperatingWindow
+
+    class Window:  # the two members the caption reads, with the window's own counting
+        end_stops = (False, True, None, None, False)
+        end_stop_states = OperatingWindow.end_stop_states
+
+    caption = _end_stops_caption(Window())
+    assert caption.startswith("end stops engaged in 1 of the 3 operating states")
+    assert "the other 2 states (idle or survival: PTO held) report none" in caption

@@ -112,9 +112,11 @@ def _end_stops_caption(window: OperatingWindow) -> str:
     states = window.end_stop_states()
     if states["engaged"] is None:
         return "end stops: not reported by this case's model"
+    others = len(window.end_stops) - states["reporting"]
+    rest = f"; the other {others} states (idle or survival: PTO held) report none" if others else ""
     return (
-        f"end stops engaged in {states['engaged']} of {states['reporting']} states reporting "
-        "contacts"
+        f"end stops engaged in {states['engaged']} of the {states['reporting']} operating states"
+        f"{rest}"
     )
 
 
