@@ -15,7 +15,9 @@ from wearlife.config import parse_case
 @app.command()
 def wear(
     record: Path = typer.Argument(
-        ..., help="Motion record: CSV with columns time [s], position [m]; or NetCDF."
+        ...,
+        metavar="RECORD",
+        help="Motion record: CSV with columns time [s], position [m]; or NetCDF.",
     ),
     output: Path = options.OUTPUT,
     wear_coefficient: float = options.WEAR_COEFFICIENT,
