@@ -1,4 +1,4 @@
-"""Speed of the WEC kernel on the linear buoy: seed 1's 1500 s ``wec_linear`` run.
+"""Speed of the WEC kernel on the linear buoy: Yang, Hals & Moan's 1500 s ``wec_linear`` run.
 
 Run: ``python benchmarks/buoy_speed.py``. Prints, for radiation orders 3, 5 and 8, the first
 call (compilation of the assembled right-hand side or cache load included) and the CPU time of

@@ -3,7 +3,7 @@
 Run: ``.venv/bin/python benchmarks/sweep_scaling.py [--duration S] [--max-states N]``
 (needs the ``sweep`` extra, dask.distributed, for the two-worker rows).
 
-1, 2, 4, 8, 16, 32 sea states of the bundled seed-1 WEC case (full hydraulic PTO, latching)
+1, 2, 4, 8, 16, 32 sea states of the bundled WEC case (full hydraulic PTO, latching)
 go through :func:`wearlife.sweep.engine.run_sweep` serially (``workers = 1``, in-process) and
 on a dask ``LocalCluster`` of two single-threaded worker processes. Each state is the WEC
 state model registered for sweeps (``state_model_for("wec")``, i.e.

@@ -1,4 +1,4 @@
-"""Speed of the WEC kernel with the hydraulic PTO on the bundled seed-1 case (1500 s).
+"""Speed of the WEC kernel with the hydraulic PTO on the bundled WEC case (1500 s).
 
 Run: ``python benchmarks/wec_pto_speed.py``. Prints the first-call time (cache load or JIT of
 the assembled right-hand side), then the best of three wall and CPU times of the integration

@@ -1,4 +1,4 @@
-"""wearlife's compiled WEC core vs a plain scipy reference, on the bundled seed-1 sea state.
+"""wearlife's compiled WEC core vs a plain scipy reference, on the bundled sea state.
 
 Run: ``.venv/bin/python benchmarks/wec_speed.py [--reference-duration S] [--quick]``.
 
@@ -59,7 +59,7 @@ CASE = "wec_sphere.toml"
 
 
 def load_bundled():
-    """Validated config of the bundled seed-1 case (package data)."""
+    """Validated config of the bundled WEC case (package data)."""
     with as_file(files("wearlife.data") / CASE) as path:
         return load_case(path).config
 

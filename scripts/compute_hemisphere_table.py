@@ -9,7 +9,7 @@ table serves any radius by Froude scaling (see :mod:`wearlife.hydro.coefficients
 What the script shows (printed, and in ``--plot`` PNGs):
 
 1. Irregular frequencies: without a lid the hemisphere's BEM solution is spoilt near its first
-   irregular frequency (nu ~ 1.6, i.e. ~2.25 rad/s for r = 5 m, at the top of seed 1's band).
+   irregular frequency (nu ~ 1.6, i.e. ~2.25 rad/s for r = 5 m, at the top of the paper's band).
    A rotation-symmetric lid at z = -0.01 r (``wearlife.hydro.bem.truncated_sphere``) removes
    it; the table is computed with the lid, and the script prints, with and without lid, the
    largest deviation of B from a smooth (quadratic) trend over nu = 1.3-1.7.
@@ -17,7 +17,7 @@ What the script shows (printed, and in ``--plot`` PNGs):
    many around) on a subset of frequencies; printed as the largest relative difference of each
    coefficient against the finest mesh. The shipped table uses the finest.
 3. Infinite-frequency added mass (capytaine solves omega = inf directly), against half the
-   displaced mass (seed 1: 1.35e5 kg for r = 5 m).
+   displaced mass (Yang, Hals & Moan: 1.35e5 kg for r = 5 m).
 
 Excitation phase convention: capytaine uses exp(-i omega t); the table stores the phase for
 exp(+i omega t), i.e. F(t) = |F| a cos(omega t + phase) for an incident wave
@@ -58,7 +58,7 @@ def solve(n_meridian: int, nu: np.ndarray, *, lid: bool = True) -> dict[str, np.
 
 
 def table_grid() -> np.ndarray:
-    """nu grid: dense over seed 1's band (0.18-1.61 for r = 5 m), coarser up to nu = 4."""
+    """nu grid: dense over the paper's band (0.18-1.61 for r = 5 m), coarser up to nu = 4."""
     return np.concatenate([np.arange(0.02, 2.5, 0.02), np.arange(2.5, 4.0 + 1e-9, 0.1)])
 
 
@@ -112,7 +112,7 @@ def main() -> None:
     print(
         f"A_inf / (rho r^3) = {a_inf:.4f}  (half displaced: {half:.4f}; ratio {a_inf / half:.4f})"
     )
-    print(f"r = 5 m: A_inf = {a_inf * RHO * 125:.4g} kg (seed 1: 1.35e5 kg)")
+    print(f"r = 5 m: A_inf = {a_inf * RHO * 125:.4g} kg (Yang, Hals & Moan: 1.35e5 kg)")
 
     ds = xr.Dataset(
         {

@@ -30,7 +30,7 @@ from wearlife.waves.spectra import modified_pierson_moskowitz, spectral_moment
 R = 5.0
 RHO, G = 1025.0, 9.81
 POSITIONS = np.linspace(-5.0, 5.0, 10)
-SEED1_MASS = 2.7e5
+PAPER_MASS = 2.7e5
 T01 = 9.0
 TUNED_HOLD = 1.1
 
@@ -109,7 +109,7 @@ def end_stop_case() -> None:
 
 def latching_table() -> None:
     coeffs = hemisphere(R)
-    tn = heave_natural_period(coeffs, SEED1_MASS)
+    tn = heave_natural_period(coeffs, PAPER_MASS)
     w = np.linspace(0.01, 20.0, 200001)
     s = modified_pierson_moskowitz(w, 1.0, T01)
     m = {n: spectral_moment(w[1:], s[1:], n) for n in (-1, 0, 1, 2)}
@@ -120,7 +120,7 @@ def latching_table() -> None:
         "Tp": 2 * math.pi / w[np.argmax(s)],
     }
     print(
-        f"Seed-1 buoy (M = {SEED1_MASS:.3g} kg): T_n = {tn:.3f} s. Bundled hold "
+        f"Buoy of Yang, Hals & Moan (M = {PAPER_MASS:.3g} kg): T_n = {tn:.3f} s. Bundled hold "
         f"{TUNED_HOLD} s at T01 = {T01} s."
     )
     print()
@@ -161,11 +161,11 @@ def stroke_table() -> None:
     print("|---:|---:|---:|---:|---|")
     for hs in (1.0, 1.5, 2.0, 3.0, 4.0, 4.5, 5.0, 6.0):
         s = modified_pierson_moskowitz(w, hs, T01)
-        sig = stroke_estimate(coeffs, SEED1_MASS, base, w, s)
+        sig = stroke_estimate(coeffs, PAPER_MASS, base, w, s)
         res = stroke_limited_damping(
-            coeffs, SEED1_MASS, base, w, s, half_stroke=half, margin=margin, peak_factor=kp
+            coeffs, PAPER_MASS, base, w, s, half_stroke=half, margin=margin, peak_factor=kp
         )
-        kps = stroke_estimate(coeffs, SEED1_MASS, base, w, s, peak_factor=kp)
+        kps = stroke_estimate(coeffs, PAPER_MASS, base, w, s, peak_factor=kp)
         print(
             f"| {hs:.1f} | {sig:.3f} | {kps:.3f} | {res.damping:.3e} | "
             f"{'yes' if res.raised else 'no'} |"

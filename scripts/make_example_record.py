@@ -1,7 +1,7 @@
 """Regenerate the bundled example motion record ``src/wearlife/data/example_record.csv``.
 
 Until the WEC simulation lands, the demo runs the wear chain on this record: the heave of a
-buoy that follows the sea surface (heave RAO = 1, the long-wave limit), for seed 1's sea state
+buoy that follows the sea surface (heave RAO = 1, the long-wave limit), for the paper's sea state
 (modified Pierson-Moskowitz, Hs = 1.5 m, T2 = 9.0 s; 200 harmonics, d_omega = 0.01 rad/s,
 0.25-2.25 rad/s, uniform random phases, seed 2026), sampled at 10 Hz for 1500 s, plus white
 measurement noise of 10 micrometres standard deviation (which the turning-point threshold of

@@ -1,6 +1,6 @@
 """Regenerate src/wearlife/data/synthetic_wear_rate_1200rpm.csv (a SYNTHETIC wear history).
 
-Not a measurement: the cycle-mean worn-width rate of the running-in law with seed 2 Table 4's
+Not a measurement: the cycle-mean worn-width rate of the running-in law with the thesis' Table 4
 1200 rpm coefficients on the stand-in fire-ring cycle (tests/synthetic_cycle.py), every
 10 h from 0 to 500 h, with Gaussian noise of 5 % of the steady rate (numpy seed 20261213). It
 has the form of Schneider's fit a exp(-b t) + c (seed eq. 5.18) and serves the examples and
@@ -35,7 +35,7 @@ def main() -> None:
     rng = np.random.default_rng(20261213)
     noisy = rate + rng.normal(0.0, 0.05 * rate[-1], rate.size)
     lines = [
-        "# SYNTHETIC wear-rate history (not measured): running-in law, seed 2 Table 4 at",
+        "# SYNTHETIC wear-rate history (not measured): running-in law, the MSU thesis Table 4 at",
         "# 1200 rpm, stand-in cycle (mean wear-active friction power "
         f"{integrals.mean_wear_power:.4g} W,",
         f"# mean piston speed {integrals.mean_sliding_speed:.4g} m/s),",

@@ -1,7 +1,7 @@
 """Fire-ring film options side by side on the bundled diesel case (numbers of docs/ring_film.md).
 
 Run: PYTHONPATH=src .venv/bin/python scripts/ring_film_models.py
-A steady sliding point of both film models; per Table 3 speed: the half-Sommerfeld (seed 2)
+A steady sliding point of both film models; per Table 3 speed: the half-Sommerfeld (MSU thesis)
 and mass-conserving films at mid-stroke of each of the four strokes and over the cycle; the
 film-temperature sensitivity (ring at the Table 1 upper-groove temperature, liner +40 K);
 and the oil-supply sweep of the mass-conserving film.
@@ -105,7 +105,7 @@ def main():
             for k, e in (("hs", engine), ("mc", mc), ("ring", ring), ("liner", hot_liner))
         }
         print(f"{rpm} rpm")
-        row("half-Sommerfeld (seed 2)", runs["hs"])
+        row("half-Sommerfeld (MSU thesis)", runs["hs"])
         row("mass-conserving (JFO)", runs["mc"], runs["hs"])
         row(f"ring {RING_GROOVE:.2f} K, w = 0.5", runs["ring"], runs["hs"])
         row("liner +40 K", runs["liner"], runs["hs"])

@@ -1,4 +1,4 @@
-"""Record the figures the WEC redesign must keep: bundled seed-1 WEC and ``wec_linear``.
+"""Record the figures the WEC redesign must keep: bundled WEC and ``wec_linear``.
 
 Run: ``PYTHONPATH=src .venv/bin/python scripts/wec_baseline.py [-o tests/data/wec_baseline.json]``.
 
@@ -25,7 +25,7 @@ from wearlife.config import load_case
 
 ROOT = Path(__file__).resolve().parents[1]
 
-#: summary paths recorded for the bundled seed-1 WEC (Table 1 of Yang, Hals & Moan + life)
+#: summary paths recorded for the bundled WEC (Table 1 of Yang, Hals & Moan + life)
 WEC_KEYS = (
     "statistics.normal_force.mean",
     "statistics.normal_force.std",

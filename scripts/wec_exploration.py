@@ -1,4 +1,4 @@
-"""Documented-parameter exploration of the ``wec`` case at seed 1's stated sea state.
+"""Documented-parameter exploration of the ``wec`` case at Yang, Hals & Moan's stated sea state.
 
 Usage: python scripts/wec_exploration.py [--seeds N] [--jobs J] [--only NAME ...] [--list]
        python scripts/wec_exploration.py --random M [--random-seed S] [--seeds N] [--jobs J]
@@ -316,7 +316,7 @@ def main() -> None:
         return
     labels = [b[0] for b in BANDS] + [e[0] for e in EXTRA]
     print(
-        f"{args.seeds} seeds; seed 1: Fn 4737, CoV 0.0044, E|v| 0.2854, v_std 0.3526, "
+        f"{args.seeds} seeds; Yang, Hals & Moan: Fn 4737, CoV 0.0044, E|v| 0.2854, v_std 0.3526, "
         "v_max 1.364, x_std 0.5688, kurt 4.162, life 3307 h, motion peak 0.533 rad/s"
     )
     print(f"{'variant':16s}" + "".join(f"{lab:>8s}" for lab in labels) + "  bands")

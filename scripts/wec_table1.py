@@ -1,4 +1,4 @@
-"""Seed 1 Table 1 and life from the bundled ``wec`` case over several random-phase seeds.
+"""Yang, Hals & Moan Table 1 and life from the bundled ``wec`` case over several random-phase seeds.
 
 Usage: python scripts/wec_table1.py [CASE.toml] [--seeds N] [--latching on|off]
 Prints, per statistic, the mean and spread (min..max) over the seeds beside the seed's value
@@ -58,7 +58,7 @@ def main() -> None:
     for k in range(args.seeds):
         data["sea_state"]["seed"] = 1000 + k
         rows.append(run(parse_case(data, path)).summary)
-    print(f"{'quantity':32s} {'seed 1':>9s} {'mean':>9s} {'min':>9s} {'max':>9s}  band")
+    print(f"{'quantity':32s} {'Yang, Hals & Moan':>9s} {'mean':>9s} {'min':>9s} {'max':>9s}  band")
     for key, ref, band, label in TARGETS:
         v = np.array([_get(s, key) for s in rows])
         ok = ""
