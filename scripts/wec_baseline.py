@@ -1,11 +1,11 @@
-"""Record the figures the WEC redesign must keep: bundled seed-1 WEC and ``wec_linear``.
+"""Record the figures the WEC redesign must keep: bundled WEC and ``wec_linear``.
 
 Run: ``PYTHONPATH=src .venv/bin/python scripts/wec_baseline.py [-o tests/data/wec_baseline.json]``.
 
 Runs the bundled ``wec_sphere.toml`` (what ``wearlife demo`` runs) and
 ``examples/wec_linear.toml`` through :func:`wearlife.cases.run_case` and writes their Table 1
 statistics, spectral peaks, sliding speed and life (the summary keys of
-``SEED1_TABLE1``) and the ``wec_linear`` motion statistics to a JSON file. The file written
+``PAPER_TABLE1``) and the ``wec_linear`` motion statistics to a JSON file. The file written
 before the composable-WEC redesign (issue 12) is ``tests/data/wec_baseline.json``;
 ``tests/test_wec_baseline.py`` checks that the redesigned model gives the same figures
 within 0.5 %.
@@ -25,7 +25,7 @@ from wearlife.config import load_case
 
 ROOT = Path(__file__).resolve().parents[1]
 
-#: summary paths recorded for the bundled seed-1 WEC (Table 1 of Yang, Hals & Moan + life)
+#: summary paths recorded for the bundled WEC (Table 1 of Yang, Hals & Moan + life)
 WEC_KEYS = (
     "statistics.normal_force.mean",
     "statistics.normal_force.std",

@@ -7,7 +7,7 @@ import pytest
 import xarray as xr
 
 from wearlife import results
-from wearlife.cases.wec import SEED1_TABLE1
+from wearlife.cases.wec import PAPER_TABLE1
 from wearlife.cli import main
 
 EXPECTED_FILES = {
@@ -50,7 +50,7 @@ def test_demo_runs_the_published_machine_inside_table_1(tmp_path, capsys):
     assert main(["demo", "-o", str(out)]) == 0
     summary = json.loads((out / "summary.json").read_text())
     std = summary["statistics"]["position"]["std"]
-    assert abs(std / SEED1_TABLE1["statistics.position.std"] - 1.0) <= 0.15
+    assert abs(std / PAPER_TABLE1["statistics.position.std"] - 1.0) <= 0.15
     assert abs(summary["life"]["hours"] / 3307.0 - 1.0) <= 0.20
     printed = capsys.readouterr().out
     assert "Yang, Hals & Moan, Table 1" in printed and "the paper's machine as published" in printed

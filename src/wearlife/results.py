@@ -85,9 +85,9 @@ VARIABLE_ATTRIBUTES: dict[str, tuple[str, str]] = {
     "memory_fit_real": ("kg s-1", "Re of the state-space radiation transfer function"),
     "memory_fit_imag": ("kg s-1", "Im of the state-space radiation transfer function"),
     "lag": ("s", "time lag of the retardation function"),
-    "retardation": ("kg s-2", "retardation function K(t), seed 1 eq. 2"),
+    "retardation": ("kg s-2", "retardation function K(t), Yang, Hals & Moan eq. 2"),
     "retardation_fit": ("kg s-2", "impulse response of the state-space radiation model"),
-    # long-term sweep (issue 6)
+    # long-term sweep
     "sea_state": ("1", "index of the sea state in the scatter diagram"),
     "significant_wave_height": ("m", "significant wave height Hs"),
     "wave_period": ("s", "characteristic wave period (kind in the attribute period_kind)"),
@@ -125,6 +125,63 @@ VARIABLE_ATTRIBUTES: dict[str, tuple[str, str]] = {
     "friction_force_worn": ("N", "friction force on the worn fire ring, positive down"),
     "mean_worn_width_rate": ("m s-1", "cycle-mean fire-ring worn-width rate"),
 }
+
+#: summary key -> unit of the numbers ``wearlife run`` prints ("1": dimensionless), the units of
+#: docs/outputs.md; ``statistics.<quantity>.<moment>`` keys follow :data:`_MOMENT_UNITS`.
+SUMMARY_UNITS: dict[str, str] = {
+    "hydro.added_mass_inf": "kg",
+    "hydro.fit_frequency_error": "1",
+    "hydro.fit_time_error": "1",
+    "hydro.mass": "kg",
+    "hydro.radiation_order": "1",
+    "hydro.radius": "m",
+    "hydro.stiffness": "N/m",
+    "life.allowed_wear": "m",
+    "life.hours": "h",
+    "life.running_in_hours": "h",
+    "life.seconds": "s",
+    "life.sliding_speed_used": "m/s",
+    "life.wear_rate_m_per_h": "m/h",
+    "motion.pto_power_mean": "W",
+    "motion.spectral_peak": "rad/s",
+    "sliding.amplitude_threshold": "m",
+    "sliding.distance_rate": "m/s",
+    "sliding.fit_confidence": "1",
+    "sliding.fit_speed": "m/s",
+    "sliding.mean_abs_velocity": "m/s",
+    "sliding.mean_amplitude": "m",
+    "sliding.mean_frequency": "1/s",
+    "sliding.mean_speed": "m/s",
+    "sliding.sliding_distance": "m",
+    "sliding.turning_points": "1",
+    "spectral_peaks.motion": "rad/s",
+    "spectral_peaks.wave": "rad/s",
+    "wear.contact_pressure": "Pa",
+    "wear.depth_over_window": "m",
+    "wear.wear_coefficient": "m^2/N",
+    "wear.wear_rate_m_per_s": "m/s",
+}
+
+#: Unit of each quantity whose sample moments a summary holds (``statistics.<quantity>``).
+_QUANTITY_UNITS = {
+    "position": "m",
+    "velocity": "m/s",
+    "speed": "m/s",
+    "normal_force": "N",
+    "wave_elevation": "m",
+}
+_DIMENSIONLESS_MOMENTS = frozenset({"skewness", "kurtosis", "cov"})
+
+
+def summary_unit(key: str) -> str | None:
+    """Unit of the summary number ``key`` (dotted path), None if the registry has none."""
+    if key in SUMMARY_UNITS:
+        return SUMMARY_UNITS[key]
+    parts = key.split(".")
+    if len(parts) == 3 and parts[0] in {"statistics", "motion"} and parts[1] in _QUANTITY_UNITS:
+        return "1" if parts[2] in _DIMENSIONLESS_MOMENTS else _QUANTITY_UNITS[parts[1]]
+    return None
+
 
 #: ``long_name`` of the motion variables of a buoy case (``wec``, ``wec_linear``), whose
 #: position is the heave of the buoy, which the PTO piston (and its seal) follows.

@@ -1,9 +1,9 @@
-"""The ``diesel`` case: the fire ring over one engine cycle at each speed (seed 2 chs. 3-4).
+"""The ``diesel`` case: the fire ring over one engine cycle at each speed (MSU thesis chs. 3-4).
 
 Per speed: cylinder pressure (Wiebe fit to peak pressure and IMEP, or a measured trace), BMEP
 and brake power, periodic ring-pack gas flow and blow-by, fire-ring groove motion, oil film and
 mixed friction (:func:`wearlife.engine.cycle.simulate_cycle`). Writes a summary per speed, a
-``timeseries`` dataset over (speed, crank_angle) and the seed's figures 3.5-4.18.
+``timeseries`` dataset over (speed, crank_angle) and the thesis' figures 3.5-4.18.
 
 Power check: Table 3's power column is BMEP V_D N_max / 2 with its "N_max [rev/sec]" column,
 which is pi N / 120 (31.4 at 1200 rpm), not N / 60 (20 rev/s); the four-stroke relation

@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
+import io
 from dataclasses import dataclass
 
 import typer
 from rich.console import Console
+from rich.table import Table
 
 from wearlife import __version__
-from wearlife.cli import diagnostics
 
 
 @dataclass
@@ -32,6 +33,19 @@ app = typer.Typer(
 )
 
 
+def print_table(console: Console, table: Table) -> None:
+    """Print ``table`` whole: wider than the console where its cells need it, no word cut."""
+    probe = Console(file=io.StringIO(), width=10_000, color_system=None)
+    probe.print(table)
+    natural = max(map(len, probe.file.getvalue().splitlines()), default=0)
+    width = console.width
+    console.width = max(width, natural)  # rich caps a print at the console's width
+    try:
+        console.print(table, crop=False)
+    finally:
+        console.width = width
+
+
 def _version(value: bool) -> None:
     if value:
         console.print(f"wearlife {__version__}")
@@ -50,6 +64,8 @@ def _root(
     ),
 ) -> None:
     """Wear life of seals and piston rings from the dynamics that wear them (SI units)."""
+    from wearlife.cli import diagnostics  # not needed by --version and --help
+
     state.debug = state.debug or debug
     diagnostics.configure(err_console, verbose=verbose)
     ctx.call_on_close(diagnostics.summarise)

@@ -1,4 +1,4 @@
-"""``wearlife rii ...``: radioactive-ion-implantation measurement calculator (seed 2, app. A).
+"""``wearlife rii ...``: radioactive-ion-implantation measurement calculator (MSU thesis, app. A).
 
 Activities are given in µCi at this boundary (option names end in ``-uci``) and converted to
 becquerel once; everything else is SI (seconds, metres) or a fraction.
@@ -74,7 +74,7 @@ def particles(
     branching_ratio: float | None = typer.Option(
         None,
         "--branching-ratio",
-        help="Gammas per decay y [-] in (0, 1]: only to show the seed's printed eq. (A.4), "
+        help="Gammas per decay y [-] in (0, 1]: only to show the thesis' printed eq. (A.4), "
         "which multiplies N by y; the nuclei count does not depend on it.",
     ),
     as_json: bool = _JSON,

@@ -3,8 +3,9 @@
 * The published column (Yang, Hals & Moan, Table 1) appears only when the case is that
   paper's case (:func:`wearlife.published.differences` is empty), with a verdict per band;
   otherwise a note names what differs. Each ``OUT`` row is explained under the table.
-* A ``wec`` run whose heave leaves the cylinder's half-stroke gets a warning: the model has no
-  end stops, so such a run is outside the PTO's range.
+* A ``wec`` run without ``[end_stops]`` whose heave leaves the cylinder's half-stroke gets a
+  warning: without that table the model has no end stops, so such a run is outside the PTO's
+  range.
 """
 
 from __future__ import annotations
@@ -15,8 +16,9 @@ from rich.markup import escape
 from rich.table import Table
 
 from wearlife import published
+from wearlife.cli.app import print_table
 from wearlife.config import LoadedCase
-from wearlife.results import CaseResult
+from wearlife.results import CaseResult, summary_unit
 
 
 def print_summary(console: Console, err: Console, loaded: LoadedCase, result: CaseResult) -> None:
@@ -40,7 +42,7 @@ def print_summary(console: Console, err: Console, loaded: LoadedCase, result: Ca
         table.add_column("diff.", justify="right")
         table.add_column("band", justify="right")
     for name, value, ref in rows:
-        label = published.LABELS.get(name, name) if with_reference else name
+        label = published.LABELS.get(name, name) if with_reference else labelled(name)
         cells = [escape(label), f"{value:.4g}" if with_reference else f"{value:.6g}"]
         if with_reference:
             cells += (
@@ -53,7 +55,7 @@ def print_summary(console: Console, err: Console, loaded: LoadedCase, result: Ca
                 ]
             )
         table.add_row(*cells)
-    console.print(table)
+    print_table(console, table)
     if with_reference:
         for label, reason in published.out_reasons(rows):
             console.print(f"OUT {escape(label)}: {escape(reason)}", highlight=False)
@@ -67,9 +69,19 @@ def print_summary(console: Console, err: Console, loaded: LoadedCase, result: Ca
     _warn_stroke(err, loaded, result)
 
 
+def labelled(key: str) -> str:
+    """``key [unit]`` from the summary-unit registry (``[-]`` for a dimensionless number)."""
+    unit = summary_unit(key)
+    if unit is None:
+        return key
+    return f"{key} [{'-' if unit == '1' else unit}]"
+
+
 def _warn_stroke(err: Console, loaded: LoadedCase, result: CaseResult) -> None:
-    """Warn when a ``wec`` run's heave exceeded the cylinder's half-stroke."""
+    """Warn when a ``wec`` run without end stops exceeded the cylinder's half-stroke."""
     if loaded.kind != "wec" or "timeseries" not in result.datasets:
+        return
+    if loaded.config.end_stops is not None:
         return
     half = 0.5 * loaded.config.pto.cylinder.stroke
     peak = float(np.max(np.abs(result.datasets["timeseries"]["position"].values)))
@@ -77,7 +89,8 @@ def _warn_stroke(err: Console, loaded: LoadedCase, result: CaseResult) -> None:
         err.print(
             f"[yellow]warning:[/yellow] the heave reached {peak:.3g} m, beyond the half-stroke "
             f"{half:.3g} m of pto.cylinder.stroke = {2 * half:g} m: the piston would hit its "
-            "end stop, which the model does not have; results past it are not physical "
+            "end stop, which this case does not model (it has no end_stops table); results past "
+            "it are not physical "
             "(lower the sea state or lengthen the stroke)",
             highlight=False,
         )

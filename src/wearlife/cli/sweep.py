@@ -17,7 +17,7 @@ from rich.markup import escape
 from rich.table import Table
 
 from wearlife.cli import options
-from wearlife.cli.app import app, console, err_console
+from wearlife.cli.app import app, console, err_console, print_table
 from wearlife.cli.reliability_tables import print_reliability
 from wearlife.config import LoadedCase, load_case
 from wearlife.config.guards import check_cost
@@ -109,16 +109,18 @@ def _print_top(lt: LongTermLife, n: int) -> None:
             f"{row['contribution']:.1%}",
             "-" if contacts is None else f"{contacts:.3g}",
         )
-    console.print(table)
+    print_table(console, table)
 
 
 def _end_stops_caption(window: OperatingWindow) -> str:
     states = window.end_stop_states()
     if states["engaged"] is None:
         return "end stops: not reported by this case's model"
+    others = len(window.end_stops) - states["reporting"]
+    rest = f"; the other {others} states (idle or survival: PTO held) report none" if others else ""
     return (
-        f"end stops engaged in {states['engaged']} of {states['reporting']} states reporting "
-        "contacts"
+        f"end stops engaged in {states['engaged']} of the {states['reporting']} operating states"
+        f"{rest}"
     )
 
 
@@ -139,7 +141,7 @@ def _print_window(window: OperatingWindow) -> None:
             f"{window.energy_share[mode]:.1%}",
             f"{window.wear_share[mode]:.1%}",
         )
-    console.print(table)
+    print_table(console, table)
 
 
 def _declared(
@@ -406,6 +408,8 @@ def _check_sweep_kind(folder: Path, kind: str) -> None:
         swept = data["case"]["kind"]
     except (OSError, ValueError, KeyError, TypeError):
         return  # read_sweep names the unreadable folder
+    if "sweep" not in data:
+        return  # read_sweep says it is no sweep folder
     if swept != kind:
         raise InputError(
             "--from", str(folder), f"is a sweep of a {swept!r} case, not of this {kind!r} case"

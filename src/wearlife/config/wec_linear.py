@@ -1,4 +1,4 @@
-"""Schema of the ``wec_linear`` case: heave of seed 1's hemisphere buoy with a linear PTO.
+"""Schema of the ``wec_linear`` case: the hemisphere of Yang, Hals & Moan, linear PTO.
 
 Sea state (modified Pierson-Moskowitz in Hs, T2 or JONSWAP in Hs, Tp, gamma) -> random-phase
 harmonics -> excitation force -> Cummins equation with state-space radiation -> motion
@@ -14,6 +14,7 @@ from typing import Annotated, Any, Literal, Self
 from pydantic import Field, ValidationInfo, field_validator, model_validator
 
 from wearlife.config.base import CaseMeta, Model, NonNegativeFloat, PositiveFloat
+from wearlife.config.paths import case_file_path
 from wearlife.config.record import WearSection
 from wearlife.dynamics.end_stops import EndStops
 from wearlife.wec.end_stops import CUSHION_LENGTH, DEFAULT_DAMPING
@@ -151,9 +152,10 @@ class BuoySection(Model):
 
     def resolve_paths(self, folder: Path) -> Self:
         """The section with ``hydrodynamics`` made absolute against the case's folder."""
-        if self.hydrodynamics is None or Path(self.hydrodynamics).expanduser().is_absolute():
+        if self.hydrodynamics is None:
             return self
-        return self.model_copy(update={"hydrodynamics": str(folder / self.hydrodynamics)})
+        path = case_file_path(self.hydrodynamics, folder, "buoy.hydrodynamics")
+        return self.model_copy(update={"hydrodynamics": str(path)})
 
 
 class PtoSection(Model):
@@ -171,7 +173,7 @@ class EndStopsSection(Model):
     """``[end_stops]``: cushioned stroke limits (:mod:`wearlife.wec.end_stops`).
 
     Positions are heave relative to the mean position; by default the stops engage
-    ``CUSHION_LENGTH`` before the ends of the stroke (the cylinder's in ``wec``, seed 1's 6 m
+    ``CUSHION_LENGTH`` before the ends of the stroke (the cylinder's in ``wec``, the paper's 6 m
     in ``wec_linear``). ``damping`` defaults per law (``DEFAULT_DAMPING``).
     """
 

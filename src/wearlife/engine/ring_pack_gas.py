@@ -1,9 +1,9 @@
-"""Gas flow through the ring pack: the orifice-volume model (seed 2 eqs. 3.15-3.36).
+"""Gas flow through the ring pack: the orifice-volume model (MSU thesis eqs. 3.15-3.36).
 
 Four pressures (Fig. 3.2): P1 cylinder (given), P2 between the upper and lower compression
 rings, P3 between the lower compression ring and the oil ring, P4 crankcase (atmospheric).
 The three ring gaps are orifices; each inter-ring region is a volume at the temperature of its
-land (isothermal, assumption of seed 2 Sec. 3.1). Mass flow through a gap (eqs. 3.15, 3.23,
+land (isothermal, assumption of the MSU thesis Sec. 3.1). Mass flow through a gap (eqs. 3.15, 3.23,
 3.29), upstream u, downstream d, x = P_d/P_u:
 
 .. math:: \\dot m = C_d A P_u \\sqrt{\\frac{2\\gamma}{R(\\gamma-1)T_u}}
@@ -17,7 +17,7 @@ the un-choked expression has its maximum at x_c. Pressures follow (eqs. 3.33-3.3
           \\frac{dP_3}{dt} = \\frac{R T_3}{V_3}(\\dot m_2 - \\dot m_3)
 
 marched with the trapezoidal predictor-corrector of eqs. 3.35-3.36 around the 720-degree cycle
-and repeated until the cycle is periodic. The seed writes the rates per crank angle
+and repeated until the cycle is periodic. The thesis writes the rates per crank angle
 (d/d theta = (1/omega) d/dt); this module works in time.
 """
 
@@ -38,7 +38,7 @@ R_GAS = 287.0
 
 @dataclass(frozen=True, kw_only=True)
 class RingPack:
-    """Ring-pack gas-flow parameters (seed 2 Table 1), SI.
+    """Ring-pack gas-flow parameters (MSU thesis Table 1), SI.
 
     Attributes
     ----------

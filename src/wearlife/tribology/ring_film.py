@@ -1,6 +1,6 @@
 """Oil film between the ring face and the liner: Reynolds equation and load balance.
 
-Seed 2 eqs. 4.13-4.20, 4.23-4.25. Axial coordinate x across the ring face, 0 at the top
+The MSU thesis eqs. 4.13-4.20, 4.23-4.25. Axial coordinate x across the ring face, 0 at the top
 (combustion-side) edge, T_r at the bottom edge, positive down like the piston velocity U.
 In the ring's frame the liner slides at -U, and the axisymmetric Reynolds equation (eq. 4.15)
 
@@ -16,7 +16,7 @@ integrates once to eq. 4.16 and twice to eq. 4.17,
 with p(0) = P_above, p(T_r) = P_below (eq. 4.18). The integrals are evaluated by the
 trapezoidal rule on a uniform grid (:func:`film_pressure`). Where p falls below the cavitation
 pressure the film ruptures; the half-Sommerfeld condition p = max(p, p_cav) is used for the load
-and the shear acts only in the full film (an assumption: the seed does not state one).
+and the shear acts only in the full film (an assumption: the thesis does not state one).
 
 Parabolic face (Table 1 "crown height", "crown offset"):
 h(x) = h_0 + delta ((x - x_c)/(T_r/2))^2, x_c = T_r/2 + offset, h_0 the minimum film.
@@ -54,7 +54,7 @@ from wearlife.tribology.ring_film_jfo import jfo_film_cycle
 
 @dataclass(frozen=True, kw_only=True)
 class RingFace:
-    """Fire-ring face and tension (seed 2 Table 1), SI.
+    """Fire-ring face and tension (MSU thesis Table 1), SI.
 
     Attributes
     ----------

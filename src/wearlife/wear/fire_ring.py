@@ -1,7 +1,7 @@
 """Fire-ring wear of the Diesel case: from one cycle per speed to wear over engine hours.
 
 cycle per speed (U_p, F_f, lambda) -> per-cycle integrals -> running-in law with Table 4
-coefficients -> wear rate over one cycle (seed figs. 5.2-5.5), worn width and mean rate vs
+coefficients -> wear rate over one cycle (thesis Figs. 5.2-5.5), worn width and mean rate vs
 hours (figs. 5.6-5.7), time to a worn-width limit, coefficient table (Table 4) and the
 uncertainty of alpha, beta, gamma and of the wear (eqs. 5.24-5.32).
 
@@ -60,21 +60,21 @@ __all__ = [
     "wear_from_case",
 ]
 
-#: Seed 2, Table 4: running-in coefficients per engine speed [rpm] (alpha, gamma [m^2/N];
-#: beta [1/m]), also in /work/shared/reference/diesel_12l.toml [published_results.table4].
+#: The MSU thesis, Table 4: running-in coefficients per engine speed [rpm] (alpha, gamma [m^2/N];
+#: beta [1/m]).
 TABLE4: dict[int, RunningInCoefficients] = {
     1200: RunningInCoefficients(alpha=6.2e-16, beta=5.2e-7, gamma=1.3e-16),
     1500: RunningInCoefficients(alpha=7.7e-16, beta=6.2e-7, gamma=1.7e-16),
     1800: RunningInCoefficients(alpha=9.5e-16, beta=3.2e-7, gamma=2.6e-16),
     2100: RunningInCoefficients(alpha=22e-16, beta=4.9e-7, gamma=5.2e-16),
 }
-#: Seed 2, Table 4, "average coefficient" row: (mean, +- error) per coefficient [SI].
+#: The MSU thesis, Table 4, "average coefficient" row: (mean, +- error) per coefficient [SI].
 TABLE4_AVERAGE: dict[str, tuple[float, float]] = {
     "alpha": (11.3e-16, 5.7e-16),
     "beta": (4.9e-7, 1.0e-7),
     "gamma": (2.71e-16, 1.4e-16),
 }
-#: Fire ring of the 12.7 L Diesel (seed 2; bore 0.130 m, ring axial height 3.91 mm).
+#: Fire ring of the 12.7 L Diesel (MSU thesis; bore 0.130 m, ring axial height 3.91 mm).
 FIRE_RING = RingGeometry(diameter=0.130, thickness=3.91e-3)
 
 
@@ -91,11 +91,11 @@ class CycleLike(Protocol):
 def coefficient_table(
     coefficients: Mapping[int, RunningInCoefficients] = TABLE4,
 ) -> dict:
-    """Table 4 and its averages: per speed, recomputed mean and spread, the seed's row.
+    """Table 4 and its averages: per speed, recomputed mean and spread, the thesis' row.
 
-    The seed's errors (5.7, 1.0, 1.4) lie near the population standard deviation of the four
-    speeds (6.3, 1.1, 1.5); both spreads are reported with the seed's numbers beside them, and
-    each speed is flagged inside/outside the seed's band mean +- error.
+    The thesis' errors (5.7, 1.0, 1.4) lie near the population standard deviation of the four
+    speeds (6.3, 1.1, 1.5); both spreads are reported with the thesis' numbers beside them, and
+    each speed is flagged inside/outside the thesis' band mean +- error.
     """
     speeds = sorted(coefficients)
     out: dict = {"speeds_rpm": speeds, "per_speed": {}, "average": {}}
@@ -223,7 +223,7 @@ def _coefficients_for(
     return _lookup(speed, coefficients, "wear.alpha")
 
 
-#: ``[wear] coefficients``: the seed evaluates every speed with the average row of Table 4.
+#: ``[wear] coefficients``: the thesis evaluates every speed with the average row of Table 4.
 COEFFICIENT_MODES = ("average", "per_speed")
 
 
@@ -232,7 +232,7 @@ def average_coefficients(
 ) -> RunningInCoefficients:
     """One set for every speed: Table 4's printed average row, else the mean over the speeds.
 
-    Seed 2 (after eq. 5.32): "Ring wear rate at each engine speed is evaluated with the
+    The MSU thesis (after eq. 5.32): "Ring wear rate at each engine speed is evaluated with the
     average coefficients shown in this table".
     """
     if coefficients is TABLE4:
@@ -300,13 +300,13 @@ def diesel_wear(
     cycles : iterable of CycleLike
         One simulated cycle per speed.
     coefficients : mapping
-        Speed [rpm] -> running-in coefficients (default: seed 2 Table 4).
+        Speed [rpm] -> running-in coefficients (default: the MSU thesis Table 4).
     mode : {"average", "per_speed"}
-        ``average`` (the seed's evaluation): every speed uses one set, Table 4's average row
+        ``average`` (the thesis' evaluation): every speed uses one set, Table 4's average row
         (or the mean of the per-speed sets); ``per_speed``: each speed its own set.
     calibrated_on : mapping, optional
         Speed [rpm] -> wear integrals of the friction work ``coefficients`` were calibrated on
-        (Table 4: the seed's friction rule on the same cycles). When the cycles carry another
+        (Table 4: the thesis' friction rule on the same cycles). When the cycles carry another
         friction model, each speed's coefficients are recalibrated onto it so that both
         reproduce the same measured wear-rate history (:func:`wearlife.wear.calibration.
         recalibrate`), before averaging; the summary then has a ``recalibration`` block.
@@ -531,7 +531,7 @@ def wear_from_case(
     """The wear block of a validated ``diesel`` case from its simulated cycles.
 
     ``resolve`` turns a path in the case file into an absolute path
-    (``LoadedCase.resolve``). ``calibrated_on``: the seed-rule wear integrals of the same
+    (``LoadedCase.resolve``). ``calibrated_on``: the thesis-rule wear integrals of the same
     cycles when they carry another friction model (see :func:`diesel_wear`);
     ``uncertainty=False`` skips the Monte Carlo block.
     """

@@ -1,6 +1,6 @@
-"""Running-in wear of the fire ring from the friction over one engine cycle (seed 2, ch. 5).
+"""Running-in wear of the fire ring from the friction over one engine cycle (MSU thesis, ch. 5).
 
-The wear law (seed 2, eqs. 5.13-5.15; the OCR prints the exponent and the product garbled, read
+The wear law (MSU thesis, eqs. 5.13-5.15; the OCR prints the exponent and the product garbled, read
 here from the dimensions and from eq. 5.20):
 
 .. math::
@@ -64,7 +64,7 @@ __all__ = [
     "worn_width_rate_over_cycle",
 ]
 
-#: Film parameter at and above which the ring is fully hydrodynamic (seed 2, section 4.5).
+#: Film parameter at and above which the ring is fully hydrodynamic (MSU thesis, section 4.5).
 LAMBDA_HYDRODYNAMIC = 5.0
 
 
@@ -190,7 +190,7 @@ def worn_width_rate_over_cycle(
     sliding_distance: float = 0.0,
     lambda_hydrodynamic: float = LAMBDA_HYDRODYNAMIC,
 ) -> np.ndarray:
-    """Instantaneous worn-width rate over a cycle, eq. (5.20) [m/s] (seed figs. 5.2-5.5).
+    """Instantaneous worn-width rate over a cycle, eq. (5.20) [m/s] (thesis Figs. 5.2-5.5).
 
     Parameters
     ----------
@@ -283,7 +283,7 @@ def wear_friction(cycle: object) -> np.ndarray:
     """The friction of a cycle record whose work wears the ring [N].
 
     ``wear_friction_force`` where the record names one (the engine model's load-sharing
-    friction: its asperity part), else ``friction_force`` (the seed's eq. 5.13).
+    friction: its asperity part), else ``friction_force`` (the thesis' eq. 5.13).
     """
     return getattr(cycle, "wear_friction_force", cycle.friction_force)
 
