@@ -38,8 +38,9 @@ from wearlife.dynamics.end_stops import EndStops
 from wearlife.errors import InputError, SimulationError
 from wearlife.hydraulics.pto import PTO
 from wearlife.hydro.dataset import dof_name
+from wearlife.hydro.fit_quality import check_fits
 from wearlife.hydro.frequency_response import frequency_response
-from wearlife.hydro.state_space import RadiationStateSpaceMIMO
+from wearlife.hydro.state_space import AUTO, RadiationStateSpaceMIMO
 from wearlife.plots import pto as plots_pto
 from wearlife.plots import wec as plots_wec
 from wearlife.progress import task as progress_task
@@ -103,11 +104,18 @@ def model_from_config(
     folder = (Path() if base is None else base).resolve()
     files = sorted({(folder / b.hydrodynamics).resolve() for b in cfg.bodies})
     stamp = tuple((str(f), f.stat().st_mtime_ns if f.is_file() else 0) for f in files)
+    hydro = cfg.hydrodynamics
     ds, masses, body, rad = _hydrodynamics(
         cfg.multibody.model_dump_json(),
         str(folder),
-        cfg.solver.radiation_order,
+        cfg.solver.radiation_order or AUTO,
+        hydro.fit_omega_max,
+        hydro.coupling,
         stamp,
+    )
+    check_fits(
+        [("/".join(p), f) for p, f in zip(rad.pairs, rad.fits, strict=True)],
+        accept=hydro.accept_poor_fit,
     )
     inertia = {b.name: b.moments_of_inertia for b in cfg.bodies if b.moments_of_inertia}
     dofs = [dof_name(b.name, m) for b in cfg.bodies for m in b.dofs]
@@ -149,17 +157,33 @@ def model_from_config(
 
 
 @functools.lru_cache(maxsize=4)
-def _hydrodynamics(tables: str, folder: str, order: int, stamp: tuple) -> tuple:
+def _hydrodynamics(
+    tables: str,
+    folder: str,
+    order: int | str,
+    omega_max: float | None,
+    coupling: bool,
+    stamp: tuple,
+) -> tuple:
     """Dataset, masses, multibody and radiation fit of the ``multibody`` tables (as JSON).
 
-    Cached per process (keyed by the tables, the folder, the radiation order and the files'
-    modification times): the fit is most of a short run's cost, and a sweep's states share it.
+    Cached per process (keyed by the tables, the folder, the fit settings, the coupling and
+    the files' modification times): the fit is most of a short run's cost, and a sweep's
+    states share it.
     """
     section = MultiBodySection.model_validate_json(tables)
     ds, masses = bodies_dataset(section, Path(folder))
     inertia = {b.name: b.moments_of_inertia for b in section.bodies if b.moments_of_inertia}
     dofs = [dof_name(b.name, m) for b in section.bodies for m in b.dofs]
-    body, rad = multibody(ds, masses=masses, dofs=dofs, order=order, moments_of_inertia=inertia)
+    body, rad = multibody(
+        ds,
+        masses=masses,
+        dofs=dofs,
+        order=order,
+        coupling=coupling,
+        omega_max=omega_max,
+        moments_of_inertia=inertia,
+    )
     return ds, masses, body, rad
 
 
@@ -369,8 +393,11 @@ def run(loaded: LoadedCase) -> CaseResult:
             "dofs": dofs,
             "masses_kg": masses,
             "radiation_pairs": [list(p) for p in rad.pairs],
-            "radiation_order": cfg.solver.radiation_order,
+            "radiation_order": cfg.solver.radiation_order or AUTO,
             "radiation_states": rad.order,
+            "coupling": cfg.hydrodynamics.coupling,
+            "fit_omega_max": cfg.hydrodynamics.fit_omega_max,
+            "fit_order": {"/".join(p): f.order for p, f in zip(rad.pairs, rad.fits, strict=True)},
             "fit_frequency_error": {
                 "/".join(p): f.frequency_error for p, f in zip(rad.pairs, rad.fits, strict=True)
             },
@@ -498,8 +525,10 @@ def _frequency_domain(cfg: WecBodiesCase, model: BodiesModel) -> dict:
         ptos=[fpto],
         masses=model.masses,
         moments_of_inertia=model.moments_of_inertia,
+        coupling=cfg.hydrodynamics.coupling,
     )
     return {
+        "coupling": cfg.hydrodynamics.coupling,
         "amplitude": {
             b.name: amp * float(abs(fr.rao(dof_name(b.name, cfg.pto.mode))[0])) for b in cfg.bodies
         },

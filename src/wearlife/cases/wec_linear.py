@@ -44,7 +44,7 @@ def run(loaded: LoadedCase) -> CaseResult:
     if sea is not None:
         warn_if_repeating(sea, sea_cfg.duration)
     coeffs, rad, mass = case_hydrodynamics(
-        cfg.buoy, cfg.solver.radiation_order, sea, sea_cfg.omega_max
+        cfg.buoy, cfg.solver.radiation_order, sea, sea_cfg.omega_max, cfg.hydrodynamics
     )
     body = Body.heave_from_fit(mass=mass, coeffs=coeffs, rad=rad)
     edt = cfg.solver.excitation_dt or cfg.solver.dt

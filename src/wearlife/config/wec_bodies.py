@@ -28,6 +28,7 @@ from wearlife.config.record import WearSection
 from wearlife.config.wec import WecLongTermSection, check_long_term
 from wearlife.config.wec_linear import (
     EndStopsSection,
+    HydrodynamicsSection,
     SeaStateSection,
     SolverSection,
     WecAnalysisSection,
@@ -47,6 +48,7 @@ class WecBodiesCase(Model):
     pto: BodyPTOSection
     sea_state: SeaStateSection
     solver: SolverSection = Field(default_factory=SolverSection)
+    hydrodynamics: HydrodynamicsSection = Field(default_factory=HydrodynamicsSection)
     analysis: WecAnalysisSection = Field(default_factory=WecAnalysisSection)
     wear: WearSection | None = None
     end_stops: EndStopsSection | None = None
@@ -73,6 +75,12 @@ class WecBodiesCase(Model):
         """
         check_bodies(self.multibody)
         self.stops()
+        if "coupling" in self.hydrodynamics.model_fields_set and len(self.bodies) < 2:
+            raise InputError(
+                "hydrodynamics.coupling",
+                self.hydrodynamics.coupling,
+                "needs two or more [[bodies]]: a one-body case has no coupling between bodies",
+            )
         bodies = [
             b
             if Path(b.hydrodynamics).expanduser().is_absolute()

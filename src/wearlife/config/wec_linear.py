@@ -16,6 +16,7 @@ from pydantic import Field, ValidationInfo, field_validator, model_validator
 from wearlife.config.base import CaseMeta, Model, NonNegativeFloat, PositiveFloat
 from wearlife.config.record import WearSection
 from wearlife.dynamics.end_stops import EndStops
+from wearlife.errors import InputError
 from wearlife.wec.end_stops import CUSHION_LENGTH, DEFAULT_DAMPING
 from wearlife.wec.forces import LinearPTO
 
@@ -210,15 +211,49 @@ class EndStopsSection(Model):
         )
 
 
+RadiationOrder = Annotated[int, Field(ge=2, le=10)] | Literal["auto"]
+
+
 class SolverSection(Model):
-    """``[solver]``: fixed BDF2 step, output interval, excitation grid, radiation order."""
+    """``[solver]``: fixed BDF2 step, output interval, excitation grid, radiation order.
+
+    ``radiation_order``: states of the radiation fit (per DOF pair of a BEM file), 2 to 10, or
+    ``"auto"`` (the lowest order whose fit errors are within 3 % in frequency and 5 % in time,
+    :func:`wearlife.hydro.state_space.fit_kernel`); default 5 for the shipped hemisphere table,
+    ``"auto"`` for a BEM file.
+    """
 
     dt: PositiveFloat = Field(0.01, description="BDF2 step [s]")
     output_dt: PositiveFloat = Field(0.1, description="output interval, multiple of dt [s]")
     excitation_dt: PositiveFloat | None = Field(
         None, description="grid of the interpolated excitation force; default dt [s]"
     )
-    radiation_order: int = Field(5, ge=2, le=10, description="state-space radiation states [-]")
+    radiation_order: RadiationOrder | None = Field(
+        None,
+        description="state-space radiation states [-], or 'auto'; default 5 (hemisphere "
+        "table), 'auto' (BEM file)",
+    )
+
+
+class HydrodynamicsSection(Model):
+    """``[hydrodynamics]``: the radiation fit of a BEM file and the inter-body coupling.
+
+    The fit of a BEM file's memory kernels is checked (:mod:`wearlife.hydro.fit_quality`):
+    above 3 % frequency or 5 % time error a warning, above 10 % or 20 % an error unless
+    ``accept_poor_fit``.
+    """
+
+    fit_omega_max: PositiveFloat | None = Field(
+        None,
+        description="highest table frequency of the radiation fit [rad/s]; default where "
+        "B(omega) falls below 1 % of its peak",
+    )
+    accept_poor_fit: bool = Field(
+        False, description="run even when a radiation fit's error exceeds the refusal bound"
+    )
+    coupling: bool = Field(
+        True, description="keep the hydrodynamic coupling between bodies (wec_bodies only)"
+    )
 
 
 class WecAnalysisSection(Model):
@@ -237,6 +272,7 @@ class WecLinearCase(Model):
     buoy: BuoySection = Field(default_factory=BuoySection)
     pto: PtoSection = Field(default_factory=PtoSection)
     solver: SolverSection = Field(default_factory=SolverSection)
+    hydrodynamics: HydrodynamicsSection = Field(default_factory=HydrodynamicsSection)
     analysis: WecAnalysisSection = Field(default_factory=WecAnalysisSection)
     end_stops: EndStopsSection | None = None
     wear: WearSection | None = None
@@ -247,6 +283,30 @@ class WecLinearCase(Model):
             raise ValueError(f"case.kind must be {KIND!r} for this schema")
         return self
 
+    def check_hydrodynamics(self) -> None:
+        """Cross-check ``[hydrodynamics]`` against ``[buoy]`` (one :class:`InputError`)."""
+        hydro = self.hydrodynamics
+        if "coupling" in hydro.model_fields_set:
+            raise InputError(
+                "hydrodynamics.coupling",
+                hydro.coupling,
+                "a wec_linear case has one body: there is no coupling between bodies "
+                "(use a wec_bodies case)",
+            )
+        if self.buoy.hydrodynamics is None:
+            for key in ("fit_omega_max", "accept_poor_fit"):
+                if key in hydro.model_fields_set:
+                    raise InputError(
+                        f"hydrodynamics.{key}",
+                        getattr(hydro, key),
+                        "applies to a BEM file (buoy.hydrodynamics) only: the shipped "
+                        "hemisphere table is fitted over the whole table",
+                    )
+
     def resolve_paths(self, folder: Path) -> Self:
-        """The case with its file paths made absolute against the case's folder."""
+        """The case with its file paths made absolute against the case's folder.
+
+        Also cross-checks ``[hydrodynamics]`` (:meth:`check_hydrodynamics`).
+        """
+        self.check_hydrodynamics()
         return self.model_copy(update={"buoy": self.buoy.resolve_paths(folder)})

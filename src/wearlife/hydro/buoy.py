@@ -16,9 +16,16 @@ from wearlife.errors import InputError
 from wearlife.hydro.coefficients import HeaveCoefficients, hemisphere
 from wearlife.hydro.dataset import heave_coefficients
 from wearlife.hydro.excitation import excitation_harmonics
+from wearlife.hydro.fit_quality import check_fits
 from wearlife.hydro.hydrostatics import displaced_mass
 from wearlife.hydro.load import load_hydrodynamics
-from wearlife.hydro.state_space import RadiationStateSpace, fit_radiation_state_space
+from wearlife.hydro.state_space import (
+    AUTO,
+    RadiationStateSpace,
+    fit_band_top,
+    fit_kernel,
+    fit_radiation_state_space,
+)
 from wearlife.waves.sea import ramp_factor
 from wearlife.waves.synthesis import WaveComponents
 
@@ -36,27 +43,61 @@ def file_hydrodynamics(
     path: str,
     body: str | None,
     mass: float | None,
-    radiation_order: int,
+    radiation_order: int | str,
     sea: WaveComponents | None,
     omega_max: float,
+    *,
+    fit_omega_max: float | None = None,
+    accept_poor_fit: bool = False,
 ) -> tuple[HeaveCoefficients, RadiationStateSpace, float]:
     """Heave coefficients, radiation fit and mass of a body of a BEM file.
 
     ``mass`` defaults to the file's mass of the body (capytaine), or its displaced mass
-    rho V (WAMIT), :func:`wearlife.hydro.load.load_hydrodynamics`.
+    rho V (WAMIT), :func:`wearlife.hydro.load.load_hydrodynamics`. The radiation fit is
+    :func:`file_fit` (band and order from the fit errors), checked by
+    :func:`wearlife.hydro.fit_quality.check_fits` (``accept_poor_fit`` overrides a refusal).
     """
     p = Path(path)
     if not p.is_file():
         raise InputError("buoy.hydrodynamics", path, "file not found")
-    coeffs, rad, file_mass = _fitted_file(str(p), p.stat().st_mtime_ns, body, radiation_order)
+    coeffs, rad, file_mass = _fitted_file(
+        str(p), p.stat().st_mtime_ns, body, radiation_order, fit_omega_max
+    )
+    check_fits([(p.name, rad)], accept=accept_poor_fit)
     if sea is not None:
         check_sea_in_table(coeffs, sea, omega_max, p.name)
     return coeffs, rad, mass if mass is not None else file_mass
 
 
+def file_fit(
+    coeffs: HeaveCoefficients, order: int | str = AUTO, omega_max: float | None = None
+) -> RadiationStateSpace:
+    """Radiation fit of a BEM file's heave kernel: the band where the body radiates.
+
+    The table up to where B(omega) falls below 1 % of its peak
+    (:func:`wearlife.hydro.state_space.fit_band_top`), capped by ``omega_max`` [rad/s]; above
+    it the radiation is negligible and BEM data least reliable. The order is ``order``, or
+    with ``"auto"`` the lowest meeting both error targets
+    (:func:`wearlife.hydro.state_space.fit_kernel`).
+    """
+    top = min(fit_band_top(coeffs.omega, coeffs.damping), omega_max or np.inf)
+    return fit_kernel(
+        coeffs.omega,
+        coeffs.added_mass,
+        coeffs.damping,
+        coeffs.added_mass_inf,
+        order,
+        omega_max=top,
+    )
+
+
 @lru_cache(maxsize=8)
 def _fitted_file(
-    path: str, mtime: int, body: str | None, radiation_order: int
+    path: str,
+    mtime: int,
+    body: str | None,
+    radiation_order: int | str,
+    fit_omega_max: float | None,
 ) -> tuple[HeaveCoefficients, RadiationStateSpace, float]:
     """The file's heave coefficients, radiation fit and body mass, once per process."""
     ds = load_hydrodynamics(path, body=body)
@@ -66,7 +107,7 @@ def _fitted_file(
     name = body if body is not None else (str(bodies[0]) if bodies else None)
     coeffs = heave_coefficients(ds, f"{name}__Heave" if name else "Heave")
     mass = float(ds["mass"].sel(body=name)) if name else float(ds["mass"].values.ravel()[0])
-    return coeffs, fit_radiation_state_space(coeffs, radiation_order), mass
+    return coeffs, file_fit(coeffs, radiation_order, fit_omega_max), mass
 
 
 def excitation_force(
@@ -142,18 +183,33 @@ def hydro_summary(buoy, mass: float, coeffs: HeaveCoefficients, rad: RadiationSt
         "stiffness": coeffs.stiffness,
         "radiation_order": rad.order,
         "fit_frequency_error": rad.frequency_error,
+        "fit_time_error": rad.time_error,
     }
 
 
 def case_hydrodynamics(
-    buoy, radiation_order: int, sea: WaveComponents | None, omega_max: float
+    buoy,
+    radiation_order: int | str | None,
+    sea: WaveComponents | None,
+    omega_max: float,
+    fit=None,
 ) -> tuple[HeaveCoefficients, RadiationStateSpace, float]:
     """Coefficients, radiation fit and mass of a case's ``[buoy]``.
 
-    From its BEM file, if given, else from the shipped hemisphere of its radius.
+    From its BEM file, if given (``fit``: the case's ``[hydrodynamics]`` fit settings), else
+    from the shipped hemisphere of its radius. ``radiation_order`` None is 5 for the
+    hemisphere table and ``"auto"`` for a file.
     """
     if buoy.hydrodynamics is not None:
         return file_hydrodynamics(
-            buoy.hydrodynamics, buoy.body, buoy.mass, radiation_order, sea, omega_max
+            buoy.hydrodynamics,
+            buoy.body,
+            buoy.mass,
+            AUTO if radiation_order is None else radiation_order,
+            sea,
+            omega_max,
+            fit_omega_max=None if fit is None else fit.fit_omega_max,
+            accept_poor_fit=False if fit is None else fit.accept_poor_fit,
         )
-    return buoy_hydrodynamics(buoy.radius, buoy.mass, radiation_order, sea, omega_max)
+    order = 5 if radiation_order is None else radiation_order
+    return buoy_hydrodynamics(buoy.radius, buoy.mass, order, sea, omega_max)

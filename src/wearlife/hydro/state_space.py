@@ -38,6 +38,10 @@ from wearlife.hydro.retardation import retardation_function
 SK_ITERATIONS = 30
 COUPLING_THRESHOLD = 0.05  # pairs below 5 % of sqrt(K_jj K_ii) are not fitted
 FIT_BAND_DECAY = 0.01  # the MIMO fit stops where B_jj and B_ii fall below 1 % of their peak
+AUTO = "auto"  # order chosen by the fit errors (:func:`fit_kernel`)
+ORDERS = range(2, 11)  # orders tried by the automatic choice
+FREQUENCY_TARGET = 0.03  # automatic order: frequency error at most 3 %
+TIME_TARGET = 0.05  # and time error at most 5 %
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -79,8 +83,22 @@ class RadiationStateSpace:
         )
 
     def impulse_response(self, time: np.ndarray) -> np.ndarray:
-        """K_fit(t) = C_r exp(A_r t) B_r [kg/s^2]."""
-        return np.array([self.c @ linalg.expm(self.a * tk) @ self.b for tk in np.asarray(time)])
+        """K_fit(t) = C_r exp(A_r t) B_r [kg/s^2].
+
+        On a uniform grid from t = 0 the states are stepped by the one transition matrix
+        exp(A_r dt) (exact up to rounding); otherwise exp(A_r t) is taken at each time.
+        """
+        t = np.asarray(time, dtype=float)
+        steps = np.diff(t)
+        if t.size > 2 and t[0] == 0.0 and np.allclose(steps, steps[0], rtol=1e-9, atol=0.0):
+            phi = linalg.expm(self.a * steps[0])
+            out = np.empty(t.size)
+            z = np.array(self.b, dtype=float)
+            for k in range(t.size):
+                out[k] = self.c @ z
+                z = phi @ z
+            return out
+        return np.array([self.c @ linalg.expm(self.a * tk) @ self.b for tk in t])
 
 
 def memory_transfer(coeffs: HeaveCoefficients) -> np.ndarray:
@@ -155,17 +173,89 @@ def fit_memory(
     against that part of the data (K(t) of eq. 2 from B up to ``omega_max`` with its
     power-law tail).
     """
+    band = _band(omega, omega_max, order)
+    error_time = _error_time(omega, band, error_time)
+    k_ref = retardation_function(np.asarray(omega)[band], np.asarray(damping)[band], error_time)
+    return _fit_band(omega, added_mass, damping, added_mass_inf, order, band, error_time, k_ref)
+
+
+def fit_kernel(
+    omega: np.ndarray,
+    added_mass: np.ndarray,
+    damping: np.ndarray,
+    added_mass_inf: float,
+    order: int | str = AUTO,
+    *,
+    error_time: np.ndarray | None = None,
+    omega_max: float | None = None,
+) -> RadiationStateSpace:
+    """:func:`fit_memory` with the order chosen by the errors in both domains.
+
+    ``order = "auto"`` fits every order n in 2..10 and keeps the lowest whose frequency
+    error is <= ``FREQUENCY_TARGET`` and time error <= ``TIME_TARGET``; when none meets
+    both, the one with the smallest max(e_f / FREQUENCY_TARGET, e_t / TIME_TARGET). An
+    integer order is fitted as given.
+    """
+    if order != AUTO:
+        return fit_memory(
+            omega,
+            added_mass,
+            damping,
+            added_mass_inf,
+            order,
+            error_time=error_time,
+            omega_max=omega_max,
+        )
+    band = _band(omega, omega_max, max(ORDERS))
+    error_time = _error_time(omega, band, error_time)
+    k_ref = retardation_function(np.asarray(omega)[band], np.asarray(damping)[band], error_time)
+    best, best_score = None, np.inf
+    for n in ORDERS:
+        fit = _fit_band(omega, added_mass, damping, added_mass_inf, n, band, error_time, k_ref)
+        score = max(fit.frequency_error / FREQUENCY_TARGET, fit.time_error / TIME_TARGET)
+        if score <= 1.0:
+            return fit
+        if score < best_score:
+            best, best_score = fit, score
+    return best
+
+
+def _band(omega: np.ndarray, omega_max: float | None, order: int) -> np.ndarray:
+    """Mask of the table frequencies fitted (all, or those <= ``omega_max``)."""
     if int(order) != order or not 2 <= order <= 10:
         raise InputError("solver.radiation_order", order, "must be an integer in [2, 10]")
-    n = int(order)
     w_all = np.asarray(omega, dtype=float)
-    damping = np.asarray(damping, dtype=float)
     band = np.ones(w_all.size, dtype=bool) if omega_max is None else w_all <= omega_max
-    if np.count_nonzero(band) < 2 * n:
-        raise InputError("omega_max", omega_max, f"must leave >= {2 * n} table frequencies")
-    w = w_all[band]
+    if np.count_nonzero(band) < 2 * order:
+        raise InputError("omega_max", omega_max, f"must leave >= {2 * order} table frequencies")
+    return band
+
+
+def _error_time(omega: np.ndarray, band: np.ndarray, error_time: np.ndarray | None) -> np.ndarray:
+    """Times of the time-domain check: default 0 to 60 / (mean fitted frequency) [s]."""
+    if error_time is not None:
+        return np.asarray(error_time, dtype=float)
+    return np.linspace(0.0, 60.0 / float(np.mean(np.asarray(omega)[band])), 601)
+
+
+def _fit_band(
+    omega: np.ndarray,
+    added_mass: np.ndarray,
+    damping: np.ndarray,
+    added_mass_inf: float,
+    order: int,
+    band: np.ndarray,
+    error_time: np.ndarray,
+    k_ref: np.ndarray,
+) -> RadiationStateSpace:
+    """The fit of order ``order`` on the table frequencies ``band``, K(t) ``k_ref`` given."""
+    n = int(order)
+    w = np.asarray(omega, dtype=float)[band]
     h_data = transfer_of(
-        w, np.asarray(added_mass, dtype=float)[band], damping[band], added_mass_inf
+        w,
+        np.asarray(added_mass, dtype=float)[band],
+        np.asarray(damping, dtype=float)[band],
+        added_mass_inf,
     )
     scale_w = float(np.mean(w))
     scale_h = float(np.max(np.abs(h_data)))
@@ -190,14 +280,11 @@ def fit_memory(
     b = b_s.ravel() * scale_w
     c = c_s.ravel()
     d = float(np.ravel(d_s)[0])
-    if error_time is None:
-        error_time = np.linspace(0.0, 60.0 / scale_w, 601)
     model = RadiationStateSpace(
         a=a, b=b, c=c, d=d, order=n, frequency_error=0.0, time_error=0.0, error_time=error_time
     )
     h_fit = model.frequency_response(w)
     f_err = float(np.sqrt(np.sum(np.abs(h_fit - h_data) ** 2) / np.sum(np.abs(h_data) ** 2)))
-    k_ref = retardation_function(w, damping[band], error_time)
     k_fit = model.impulse_response(error_time)
     t_err = float(np.sqrt(np.mean((k_fit - k_ref) ** 2) / np.mean(k_ref**2)))
     return RadiationStateSpace(
@@ -286,7 +373,7 @@ class RadiationStateSpaceMIMO:
         )
 
 
-def _fit_band_top(omega: np.ndarray, damping: np.ndarray) -> float:
+def fit_band_top(omega: np.ndarray, damping: np.ndarray) -> float:
     """Highest table frequency where B is still >= ``FIT_BAND_DECAY`` of its peak [rad/s].
 
     Above it the radiation is negligible and BEM data are least reliable (irregular
@@ -299,7 +386,7 @@ def _fit_band_top(omega: np.ndarray, damping: np.ndarray) -> float:
 
 def fit_radiation_mimo(
     ds: xr.Dataset,
-    order: int = 4,
+    order: int | str = 4,
     *,
     dofs: list[str] | None = None,
     threshold: float = COUPLING_THRESHOLD,
@@ -312,7 +399,7 @@ def fit_radiation_mimo(
     body does not) and max |K-hat_ji| over the table exceeds ``threshold`` times
     sqrt(max |K-hat_jj| max |K-hat_ii|); the others are left out (zero kernel). Each pair is
     fitted up to the frequency where B_jj and B_ii fall below ``FIT_BAND_DECAY`` of their
-    peaks (:func:`_fit_band_top`). Each pair's
+    peaks (:func:`fit_band_top`). Each pair's
     error is reported in the frequency domain (relative RMS of H - K-hat) and the time domain
     (relative RMS of the impulse response against K(t) of eq. 2), relative to the pair's own
     kernel.
@@ -321,8 +408,9 @@ def fit_radiation_mimo(
     ----------
     ds : xarray.Dataset
         Hydrodynamics dataset.
-    order : int
-        States per pair, 2 to 10.
+    order : int or "auto"
+        States per pair, 2 to 10, or ``"auto"``: chosen per pair by its errors
+        (:func:`fit_kernel`).
     dofs : list of str, optional
         DOFs to include (default all of ``ds``).
     threshold : float
@@ -347,7 +435,7 @@ def fit_radiation_mimo(
     for kind in (rotation, ~rotation):
         if kind.any():
             radiates |= kind & (diag > threshold * diag[kind].max())
-    cut = [_fit_band_top(w, damp[:, k, k]) for k in range(len(names))]
+    cut = [fit_band_top(w, damp[:, k, k]) for k in range(len(names))]
     error_time = np.linspace(0.0, 60.0 / float(np.mean(w)), 601)
     pairs, fits = [], []
     for j in range(len(names)):
@@ -356,7 +444,7 @@ def fit_radiation_mimo(
                 continue
             if peak[j, i] <= threshold * np.sqrt(diag[j] * diag[i]):
                 continue
-            fit = fit_memory(
+            fit = fit_kernel(
                 w,
                 amass[:, j, i],
                 damp[:, j, i],
