@@ -12,12 +12,14 @@ from wearlife.cli.app import app, console
 from wearlife.constants import RHO_SEAWATER
 from wearlife.errors import InputError, check_positive, check_range
 from wearlife.hydro import bem
+from wearlife.hydro.buoy import file_fit
 from wearlife.hydro.coefficients import HeaveCoefficients, hemisphere
 from wearlife.hydro.dataset import MODES, bodies, resolve_dof
 from wearlife.hydro.dataset import heave_coefficients as dataset_heave_coefficients
+from wearlife.hydro.fit_quality import check_fits
 from wearlife.hydro.load import load_hydrodynamics
 from wearlife.hydro.report import hydro_datasets
-from wearlife.hydro.state_space import fit_radiation_state_space
+from wearlife.hydro.state_space import AUTO, RadiationStateSpace, fit_radiation_state_space
 from wearlife.outdir import OutputFolder, claim_output
 from wearlife.plots import wec as plots_wec
 from wearlife.results import CaseResult, annotate
@@ -65,11 +67,22 @@ def _sphere(radius: float, draft: float | None, order: int, folder: OutputFolder
     return _write(coeffs, order, head, folder)
 
 
-def _write(coeffs: HeaveCoefficients, order: int, head: dict, folder: OutputFolder) -> list[Path]:
-    """Fit the radiation state space and write coefficients, K(t), the fit and figures."""
-    if not (isinstance(order, int) and 2 <= order <= 10):
-        raise InputError("--order", order, "must be an integer in [2, 10]")
-    rad = fit_radiation_state_space(coeffs, order)
+def _write(
+    coeffs: HeaveCoefficients,
+    order: int,
+    head: dict,
+    folder: OutputFolder,
+    rad: RadiationStateSpace | None = None,
+) -> list[Path]:
+    """Fit the radiation state space and write coefficients, K(t), the fit and figures.
+
+    ``rad`` is the fit when already made (a BEM file's, :func:`wearlife.hydro.buoy.file_fit`);
+    else the whole table is fitted with ``order`` states.
+    """
+    if rad is None:
+        if not (isinstance(order, int) and 2 <= order <= 10):
+            raise InputError("--order", order, "must be an integer in [2, 10]")
+        rad = fit_radiation_state_space(coeffs, order)
     data = {k: annotate(v) for k, v in hydro_datasets(coeffs, rad).items()}
     errors = {"frequency": rad.frequency_error, "time": rad.time_error}
     summary = {
@@ -121,7 +134,20 @@ def import_file(
     rho: float | None = typer.Option(
         None, "--rho", help="Water density [kg/m^3]; WAMIT default 1025, capytaine the file's."
     ),
-    order: int = typer.Option(5, "--order", help="State-space radiation order (2-10)."),
+    order: str = typer.Option(
+        AUTO,
+        "--order",
+        help="State-space radiation order (2-10), or 'auto': the lowest within 3 % "
+        "(frequency) and 5 % (time) error.",
+    ),
+    omega_max: float | None = typer.Option(
+        None,
+        "--omega-max",
+        help="Highest frequency of the fit [rad/s]; default where B falls below 1 % of its peak.",
+    ),
+    accept_poor_fit: bool = typer.Option(
+        False, "--accept-poor-fit", help="Write the fit even above 10 % / 20 % error."
+    ),
     mesh: Path | None = typer.Option(
         None, "--mesh", help="Mesh file for a live capytaine heave solve (needs the hydro extra)."
     ),
@@ -130,6 +156,9 @@ def import_file(
     """Write A(omega), B(omega), F(omega), K(t) and the state-space fit of one DOF of a file."""
     if (path is None) == (mesh is None):
         raise InputError("FILE", path, "give exactly one of a BEM file or --mesh")
+    fit_order = _order(order)
+    if omega_max is not None:
+        check_positive("--omega-max", omega_max, "rad/s")
     if mesh is not None:
         coeffs = _live_mesh(mesh, rho)
         head = {"mesh": str(mesh)}
@@ -139,9 +168,24 @@ def import_file(
             raise InputError("--body", None, f"{path.name} holds several: {', '.join(bodies(ds))}")
         coeffs = dataset_heave_coefficients(ds, dof)
         head = {"file": str(path), "body": body, "dof": resolve_dof(ds, dof)}
+    rad = file_fit(coeffs, fit_order, omega_max)
+    check_fits([(coeffs.source or "fit", rad)], accept=accept_poor_fit, field="--accept-poor-fit")
     with claim_output(output, command="hydro import", overwrite=overwrite) as folder:
-        written = _write(coeffs, order, head, folder)
+        written = _write(coeffs, rad.order, head, folder, rad)
     console.print(f"[green]wrote {len(written)} files to {folder.path}[/green]")
+
+
+def _order(text: str) -> int | str:
+    """``--order``: ``"auto"`` or an integer in [2, 10]."""
+    if text == AUTO:
+        return AUTO
+    try:
+        value = int(text)
+    except ValueError:
+        value = None
+    if value is None or not 2 <= value <= 10:
+        raise InputError("--order", text, "must be 'auto' or an integer in [2, 10]")
+    return value
 
 
 def _live_mesh(mesh: Path, rho: float | None) -> HeaveCoefficients:

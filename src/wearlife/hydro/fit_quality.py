@@ -56,9 +56,9 @@ def check_fits(
             field,
             accept,
             f"radiation fit above {REFUSE_FREQUENCY:.0%} (frequency) or {REFUSE_TIME:.0%} "
-            f"(time) error: {'; '.join(refused)}; lower hydrodynamics.fit_omega_max below the "
-            "file's unreliable frequencies, change solver.radiation_order, or set "
-            f"{field} = true",
+            f"(time) error: {'; '.join(refused)}; lower the fit's highest frequency "
+            "(hydrodynamics.fit_omega_max, --omega-max) below the file's unreliable "
+            f"frequencies, change the radiation order, or set {field} = true",
         )
     for label, fit in fits:
         if fit.frequency_error > WARN_FREQUENCY or fit.time_error > WARN_TIME:
