@@ -20,6 +20,7 @@ import numpy as np
 import pytest
 
 from wearlife.cases import run_case
+from wearlife.cli import main
 from wearlife.config import parse_case
 from wearlife.errors import InputError
 from wearlife.hydro.buoy import file_fit
@@ -134,3 +135,53 @@ def test_poor_fit_is_warned_then_refused():
     with pytest.warns(RadiationFitWarning, match="order 2"):
         check_fits([("float", poor)], accept=True)
     assert math.isfinite(poor.time_error)
+
+
+ROOT = Path(__file__).resolve().parents[1]
+SPHERE_CASE = f"""
+[case]
+kind = "wec_linear"
+name = "WAMIT sphere"
+
+[buoy]
+hydrodynamics = "{SPHERE}"
+
+[sea_state]
+kind = "still_water"
+duration = 1.0
+"""
+RM3_CASE = (ROOT / "examples" / "rm3_linear.toml").read_text()
+RM3_CASE = RM3_CASE.replace("../src/wearlife", str(ROOT / "src" / "wearlife"))
+ONE_BODY = RM3_CASE[: RM3_CASE.index('[[bodies]]\nname = "spar"')] + RM3_CASE[
+    RM3_CASE.index("[water]") :
+].replace('between = ["float", "spar"]', 'between = ["float", "fixed"]')
+
+
+@pytest.mark.parametrize(
+    ("text", "field"),
+    [
+        (SPHERE_CASE + "[solver]\nradiation_order = 1\n", "solver.radiation_order"),
+        (SPHERE_CASE + '[solver]\nradiation_order = "best"\n', "solver.radiation_order"),
+        (SPHERE_CASE + "[hydrodynamics]\nfit_omega_max = -1.0\n", "hydrodynamics.fit_omega_max"),
+        (SPHERE_CASE + "[hydrodynamics]\nfit_omega_max = 0.3\n", "omega_max"),
+        (SPHERE_CASE + "[hydrodynamics]\ncoupling = false\n", "hydrodynamics.coupling"),
+        (SPHERE_CASE.replace("[buoy]\n", "[buoy]\nradius = 5.0\n"), "buoy"),
+        (
+            SPHERE_CASE.replace('hydrodynamics = "', '# "').replace("[buoy]\n", "[buoy]\n")
+            + "[hydrodynamics]\nfit_omega_max = 2.0\n",
+            "hydrodynamics.fit_omega_max",
+        ),
+        (SPHERE_CASE + "[solver]\nradiation_order = 2\n", "hydrodynamics.accept_poor_fit"),
+        (ONE_BODY + "\n[hydrodynamics]\ncoupling = false\n", "hydrodynamics.coupling"),
+    ],
+)
+def test_bad_fit_settings_exit_2_with_one_line(tmp_path, capsys, text, field):
+    case = tmp_path / "case.toml"
+    case.write_text(text)
+    out = tmp_path / "out"
+    assert main(["run", str(case), "-o", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert field in err
+    assert "Traceback" not in err
+    assert len(err.strip().splitlines()) == 1
+    assert not out.exists()

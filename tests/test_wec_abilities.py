@@ -34,6 +34,8 @@ def _case(base, tmp_path, *, sea, buoy=None, pto=None, solver=None, drop=("wear"
     for name in drop:
         data.pop(name, None)
     data["sea_state"] = sea
+    if "hydrodynamics" in (buoy or {}):  # a file body declares no hemisphere radius
+        data["buoy"].pop("radius", None)
     data["buoy"].update(buoy or {})
     if pto is not None:
         data["pto"].update(pto)

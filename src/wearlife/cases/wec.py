@@ -13,7 +13,6 @@ one sea state of a scatter diagram for ``wearlife sweep`` (registered in
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 
@@ -164,7 +163,7 @@ def model_from_config(cfg: WecCase, sea_cfg: SeaStateSection | None = None) -> W
     grid = np.arange(round(sea_cfg.duration / edt) + 2) * edt
     pto = pto_from_config(cfg.pto)
     latching = Latching(**cfg.latching.model_dump())
-    drag = 0.5 * RHO_SEAWATER * cfg.buoy.drag_coefficient * math.pi * cfg.buoy.radius**2
+    drag = cfg.buoy.drag_factor(RHO_SEAWATER)
     stops = end_stops_of(cfg.end_stops, half_stroke=0.5 * cfg.pto.cylinder.stroke)
     machine = WecMachine(
         body=body,

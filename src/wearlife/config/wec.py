@@ -47,9 +47,34 @@ class WecBuoySection(BuoySection):
 
     drag_coefficient: NonNegativeFloat = Field(
         0.0,
-        description="heave drag coefficient C_d of F = 1/2 rho C_d pi r^2 |V| V; 0 = potential "
+        description="heave drag coefficient C_d of F = 1/2 rho C_d S |V| V; 0 = potential "
         "flow only [-]",
     )
+    drag_area: PositiveFloat | None = Field(
+        None,
+        description="drag reference area S of a body from a hydrodynamics file [m^2] "
+        "(required there with drag); the hemisphere's is pi r^2",
+    )
+
+    @model_validator(mode="after")
+    def _drag_area(self) -> Self:
+        if self.hydrodynamics is None and self.drag_area is not None:
+            raise ValueError("drag_area is for a hydrodynamics file; the hemisphere's is pi r^2")
+        if self.hydrodynamics is not None and self.drag_coefficient > 0 and not self.drag_area:
+            raise ValueError(
+                "drag_coefficient > 0 with a hydrodynamics file needs drag_area [m^2] (the "
+                "hemisphere's pi r^2 does not apply)"
+            )
+        return self
+
+    def drag_factor(self, rho: float) -> float:
+        """1/2 rho C_d S of the drag law F = -1/2 rho C_d S |V| V [kg/m].
+
+        S is ``drag_area`` for a body from a hydrodynamics file, pi r^2 for the hemisphere.
+        """
+        if self.hydrodynamics is not None:
+            return 0.5 * rho * self.drag_coefficient * (self.drag_area or 0.0)
+        return 0.5 * rho * self.drag_coefficient * math.pi * self.radius**2
 
 
 class OilSection(Model):

@@ -141,6 +141,11 @@ class BuoySection(Model):
 
     @model_validator(mode="after")
     def _body(self) -> Self:
+        if "radius" in self.model_fields_set and self.hydrodynamics is not None:
+            raise ValueError(
+                "radius is the shipped hemisphere's; a body from a hydrodynamics file takes "
+                "its geometry from the file (remove radius)"
+            )
         if self.body is not None and self.hydrodynamics is None:
             raise ValueError("body names a body of a [buoy] hydrodynamics file; give the file")
         if self.hydrostatics == "nonlinear" and self.hydrodynamics is not None:

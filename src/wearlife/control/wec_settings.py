@@ -172,7 +172,7 @@ def state_controls(
     if control.stroke_limit is not None:
         rule = control.stroke_limit
         w = np.linspace(sea.omega_min, sea.omega_max, N_OMEGA)
-        drag = 0.5 * RHO_SEAWATER * cfg.buoy.drag_coefficient * math.pi * cfg.buoy.radius**2
+        drag = cfg.buoy.drag_factor(RHO_SEAWATER)
         stroke = stroke_limited_pto(
             pto_of(cfg.pto),
             coeffs,

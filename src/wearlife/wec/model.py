@@ -587,6 +587,43 @@ def _all_states(body: Body, comps: Sequence[Component]):
             yield c, s.positive
 
 
+def static_equilibrium(stiffness: np.ndarray, force: np.ndarray, dofs: Sequence[str]) -> np.ndarray:
+    r"""Static position X of C X = F on the DOFs that have stiffness; 0 on the others.
+
+    A DOF whose row and column of C are zero (surge of a floating body: no hydrostatic
+    restoring, and no mooring is modelled) keeps X = 0: nothing sets its position, so none is
+    assumed. The equilibrium exists only if no static force acts on such a DOF; otherwise
+    :class:`~wearlife.errors.InputError` asks for ``initial_position``.
+
+    Parameters
+    ----------
+    stiffness : numpy.ndarray
+        C (n x n) [N/m, N, N m].
+    force : numpy.ndarray
+        Static force F on each DOF [N, N m].
+    dofs : sequence of str
+        DOF names (for the message).
+    """
+    c = np.asarray(stiffness, dtype=float)
+    f = np.asarray(force, dtype=float)
+    scale = float(np.max(np.abs(c))) if c.size else 0.0
+    stiff = (np.abs(c).max(axis=0) > 1e-12 * scale) | (np.abs(c).max(axis=1) > 1e-12 * scale)
+    if stiff.all():
+        return np.linalg.solve(c, f)
+    loose = np.flatnonzero(~stiff & (np.abs(f) > 1e-9 * max(float(np.max(np.abs(f))), 1.0)))
+    if loose.size:
+        raise InputError(
+            "initial_position",
+            None,
+            f"no static equilibrium: DOF {dofs[loose[0]]} has no stiffness but a static force "
+            f"of {f[loose[0]]:.4g}; give the initial position",
+        )
+    x = np.zeros(f.size)
+    if stiff.any():
+        x[stiff] = np.linalg.solve(c[np.ix_(stiff, stiff)], f[stiff])
+    return x
+
+
 def _initial_state(body, comps, x0, v0, prescribed) -> np.ndarray:
     n = body.n_dof
     if prescribed is not None:
@@ -595,7 +632,11 @@ def _initial_state(body, comps, x0, v0, prescribed) -> np.ndarray:
     else:
         if x0 is None:
             f_static = sum((c.static_force(body) for c in comps), np.zeros(n))
-            x = np.linalg.solve(body.stiffness, f_static) if n > 1 else f_static / body.stiffness[0]
+            x = (
+                static_equilibrium(body.stiffness, f_static, body.dofs)
+                if n > 1
+                else f_static / body.stiffness[0]
+            )
         else:
             x = np.broadcast_to(np.asarray(x0, dtype=float), (n,)).copy()
         v = np.zeros(n) if v0 is None else np.broadcast_to(np.asarray(v0, float), (n,)).copy()
