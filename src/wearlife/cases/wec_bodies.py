@@ -37,7 +37,7 @@ from wearlife.config.wec_linear import SeaStateSection
 from wearlife.dynamics.end_stops import EndStops
 from wearlife.errors import InputError, SimulationError
 from wearlife.hydraulics.pto import PTO
-from wearlife.hydro.dataset import dof_name
+from wearlife.hydro.dataset import dof_name, with_ogilvie_added_mass_inf
 from wearlife.hydro.fit_quality import check_fits
 from wearlife.hydro.frequency_response import frequency_response
 from wearlife.hydro.state_space import AUTO, RadiationStateSpaceMIMO
@@ -111,6 +111,7 @@ def model_from_config(
         cfg.solver.radiation_order or AUTO,
         hydro.fit_omega_max,
         hydro.coupling,
+        hydro.added_mass_inf,
         stamp,
     )
     check_fits(
@@ -163,6 +164,7 @@ def _hydrodynamics(
     order: int | str,
     omega_max: float | None,
     coupling: bool,
+    added_mass_inf: str,
     stamp: tuple,
 ) -> tuple:
     """Dataset, masses, multibody and radiation fit of the ``multibody`` tables (as JSON).
@@ -173,6 +175,8 @@ def _hydrodynamics(
     """
     section = MultiBodySection.model_validate_json(tables)
     ds, masses = bodies_dataset(section, Path(folder))
+    if added_mass_inf == "ogilvie":
+        ds = with_ogilvie_added_mass_inf(ds)
     inertia = {b.name: b.moments_of_inertia for b in section.bodies if b.moments_of_inertia}
     dofs = [dof_name(b.name, m) for b in section.bodies for m in b.dofs]
     body, rad = multibody(
@@ -397,6 +401,7 @@ def run(loaded: LoadedCase) -> CaseResult:
             "radiation_states": rad.order,
             "coupling": cfg.hydrodynamics.coupling,
             "fit_omega_max": cfg.hydrodynamics.fit_omega_max,
+            "added_mass_inf": cfg.hydrodynamics.added_mass_inf,
             "fit_order": {"/".join(p): f.order for p, f in zip(rad.pairs, rad.fits, strict=True)},
             "fit_frequency_error": {
                 "/".join(p): f.frequency_error for p, f in zip(rad.pairs, rad.fits, strict=True)

@@ -253,6 +253,11 @@ class HydrodynamicsSection(Model):
         description="highest table frequency of the radiation fit [rad/s]; default where "
         "B(omega) falls below 1 % of its peak",
     )
+    added_mass_inf: Literal["file", "ogilvie"] = Field(
+        "file",
+        description="A(inf) of the radiation model: the file's, or Ogilvie's estimate from the "
+        "file's A(omega) and B(omega) (consistent with them; for files whose A(inf) is not)",
+    )
     accept_poor_fit: bool = Field(
         False, description="run even when a radiation fit's error exceeds the refusal bound"
     )
@@ -299,7 +304,7 @@ class WecLinearCase(Model):
                 "(use a wec_bodies case)",
             )
         if self.buoy.hydrodynamics is None:
-            for key in ("fit_omega_max", "accept_poor_fit"):
+            for key in ("fit_omega_max", "added_mass_inf", "accept_poor_fit"):
                 if key in hydro.model_fields_set:
                     raise InputError(
                         f"hydrodynamics.{key}",

@@ -14,7 +14,7 @@ import numpy as np
 
 from wearlife.errors import InputError
 from wearlife.hydro.coefficients import HeaveCoefficients, hemisphere
-from wearlife.hydro.dataset import heave_coefficients
+from wearlife.hydro.dataset import heave_coefficients, with_ogilvie_added_mass_inf
 from wearlife.hydro.excitation import excitation_harmonics
 from wearlife.hydro.fit_quality import check_fits
 from wearlife.hydro.hydrostatics import displaced_mass
@@ -48,6 +48,7 @@ def file_hydrodynamics(
     omega_max: float,
     *,
     fit_omega_max: float | None = None,
+    added_mass_inf: str = "file",
     accept_poor_fit: bool = False,
 ) -> tuple[HeaveCoefficients, RadiationStateSpace, float]:
     """Heave coefficients, radiation fit and mass of a body of a BEM file.
@@ -55,13 +56,15 @@ def file_hydrodynamics(
     ``mass`` defaults to the file's mass of the body (capytaine), or its displaced mass
     rho V (WAMIT), :func:`wearlife.hydro.load.load_hydrodynamics`. The radiation fit is
     :func:`file_fit` (band and order from the fit errors), checked by
-    :func:`wearlife.hydro.fit_quality.check_fits` (``accept_poor_fit`` overrides a refusal).
+    :func:`wearlife.hydro.fit_quality.check_fits` (``accept_poor_fit`` overrides a refusal);
+    ``added_mass_inf = "ogilvie"`` replaces the file's A(inf) by Ogilvie's estimate
+    (:func:`wearlife.hydro.dataset.with_ogilvie_added_mass_inf`).
     """
     p = Path(path)
     if not p.is_file():
         raise InputError("buoy.hydrodynamics", path, "file not found")
     coeffs, rad, file_mass = _fitted_file(
-        str(p), p.stat().st_mtime_ns, body, radiation_order, fit_omega_max
+        str(p), p.stat().st_mtime_ns, body, radiation_order, fit_omega_max, added_mass_inf
     )
     check_fits([(p.name, rad)], accept=accept_poor_fit)
     if sea is not None:
@@ -98,9 +101,12 @@ def _fitted_file(
     body: str | None,
     radiation_order: int | str,
     fit_omega_max: float | None,
+    added_mass_inf: str,
 ) -> tuple[HeaveCoefficients, RadiationStateSpace, float]:
     """The file's heave coefficients, radiation fit and body mass, once per process."""
     ds = load_hydrodynamics(path, body=body)
+    if added_mass_inf == "ogilvie":
+        ds = with_ogilvie_added_mass_inf(ds)
     bodies = list(ds["body"].values) if "body" in ds.coords else []
     if body is None and len(bodies) > 1:
         raise InputError("buoy.body", None, "the file holds " + ", ".join(map(str, bodies)))
@@ -209,6 +215,7 @@ def case_hydrodynamics(
             sea,
             omega_max,
             fit_omega_max=None if fit is None else fit.fit_omega_max,
+            added_mass_inf="file" if fit is None else fit.added_mass_inf,
             accept_poor_fit=False if fit is None else fit.accept_poor_fit,
         )
     order = 5 if radiation_order is None else radiation_order

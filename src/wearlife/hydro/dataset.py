@@ -228,6 +228,28 @@ def resolve_dof(ds: xr.Dataset, dof: str) -> str:
     raise InputError("dof", dof, f"must be one of {', '.join(names)}")
 
 
+def with_ogilvie_added_mass_inf(ds: xr.Dataset) -> xr.Dataset:
+    """``ds`` with A(inf) replaced by Ogilvie's estimate from its own A(omega) and B(omega).
+
+    Where a file's A(inf) is not consistent with its A(omega) and B(omega) (a causal kernel
+    K(t) of B gives A(omega) - A(inf) = -(1/omega) int K(t) sin(omega t) dt, Ogilvie 1964,
+    "Recent progress toward the understanding and prediction of ship motions"), the memory
+    kernel B + i omega (A - A(inf)) cannot be fitted by a stable causal model; the estimate
+    (:func:`wearlife.hydro.ogilvie.added_mass_inf_estimate`) is consistent by construction.
+    The attribute ``source`` of ``added_mass_inf`` says so.
+    """
+    out = ds.copy()
+    estimate = added_mass_inf_estimate(
+        ds["omega"].values, ds["added_mass"].values, ds["radiation_damping"].values
+    )
+    out["added_mass_inf"] = (MATRIX_DIMS, np.asarray(estimate, dtype=float))
+    out["added_mass_inf"].attrs = {
+        **ds["added_mass_inf"].attrs,
+        "source": "Ogilvie estimate (wearlife.hydro.ogilvie), chosen over the file's",
+    }
+    return out
+
+
 def select_dofs(ds: xr.Dataset, dofs: Sequence[str]) -> xr.Dataset:
     """``ds`` restricted to ``dofs`` (full names, or bare modes for one body) on both DOF axes."""
     names = [resolve_dof(ds, d) for d in dofs]
