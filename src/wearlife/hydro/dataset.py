@@ -54,6 +54,7 @@ Public API: :func:`hemisphere_dataset`, :func:`select_dofs`, :func:`select_body`
 from __future__ import annotations
 
 import math
+import warnings
 from collections.abc import Sequence
 
 import numpy as np
@@ -68,6 +69,12 @@ from wearlife.hydro.ogilvie import added_mass_inf_estimate
 MODES = ("Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw")
 SEPARATOR = "__"
 TIME_CONVENTION = "exp(+i omega t)"
+
+
+class UnsolvedFrequencyWarning(UserWarning):
+    """A file's frequencies without any radiation coefficient (a failed solve) are left out."""
+
+
 MATRIX_DIMS = ("radiating_dof", "influenced_dof")
 UNITS = {
     "added_mass": "kg (kg m, kg m^2 for rotations)",
@@ -133,6 +140,15 @@ def build_dataset(
     amass = np.asarray(added_mass, dtype=float)[order]
     damp = np.asarray(radiation_damping, dtype=float)[order]
     exc = np.asarray(excitation_force, dtype=complex)[order]
+    unsolved = np.isnan(amass).all(axis=(1, 2)) & np.isnan(damp).all(axis=(1, 2))
+    if unsolved.any() and np.count_nonzero(~unsolved) >= 4:
+        warnings.warn(
+            f"{field}: {np.count_nonzero(unsolved)} frequencies without any radiation "
+            f"coefficient (unsolved, e.g. omega = {w[unsolved][0]:.4g} rad/s) are left out",
+            UnsolvedFrequencyWarning,
+            stacklevel=2,
+        )
+        w, amass, damp, exc = w[~unsolved], amass[~unsolved], damp[~unsolved], exc[~unsolved]
     arrays = {
         "added_mass": amass,
         "radiation_damping": damp,

@@ -15,9 +15,10 @@ import xarray as xr
 from wearlife.errors import InputError, check_positive
 from wearlife.hydro.dataset import scale_density, select_body
 from wearlife.hydro.io_capytaine import read_capytaine
+from wearlife.hydro.io_nemoh import read_nemoh
 from wearlife.hydro.io_wamit import read_wamit
 
-READERS = {".nc": "capytaine NetCDF", ".out": "WAMIT .out"}
+READERS = {".nc": "capytaine NetCDF", ".out": "WAMIT .out", ".cal": "NEMOH Nemoh.cal or its folder"}
 
 
 def load_hydrodynamics(
@@ -28,7 +29,8 @@ def load_hydrodynamics(
     Parameters
     ----------
     path : str or pathlib.Path
-        capytaine ``.nc`` or WAMIT ``.out`` file.
+        capytaine ``.nc`` or WAMIT ``.out`` file, or a NEMOH run folder (or its
+        ``Nemoh.cal``, :func:`wearlife.hydro.io_nemoh.read_nemoh`).
     body : str, optional
         Keep only this body's DOFs (an unknown name lists the file's bodies).
     rho : float, optional
@@ -39,7 +41,7 @@ def load_hydrodynamics(
         the solved problem) within 1e-6 relative.
     """
     path = Path(path)
-    suffix = path.suffix.lower()
+    suffix = ".cal" if path.is_dir() else path.suffix.lower()
     if suffix not in READERS:
         allowed = ", ".join(f"{k} ({v})" for k, v in READERS.items())
         raise InputError("hydrodynamics", str(path), f"must end in one of {allowed}")
@@ -48,7 +50,7 @@ def load_hydrodynamics(
     if suffix == ".out":
         ds = read_wamit(path) if rho is None else read_wamit(path, rho=rho)
     else:
-        ds = read_capytaine(path)
+        ds = read_nemoh(path) if suffix == ".cal" else read_capytaine(path)
         if rho is not None:
             ds = scale_density(ds, rho)
     if g is not None:
