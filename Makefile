@@ -3,6 +3,7 @@ PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
+HYDRO  := $(VENV)/.hydro
 DEMO_OUT ?= demo-output
 
 .PHONY: demo test lint clean
@@ -13,12 +14,18 @@ $(STAMP): pyproject.toml
 	$(BIN)/pip install --quiet -e ".[test]"
 	touch $(STAMP)
 
+# the hydro extra (capytaine, live BEM) for the tests that solve a mesh: about 100 s to
+# install, about 2 min of tests (tests/test_hydro_live.py, test_hydro.py -k live)
+$(HYDRO): $(STAMP)
+	$(BIN)/pip install --quiet -e ".[test,hydro]"
+	touch $(HYDRO)
+
 ## demo: set up and run the main job on the bundled default case
 demo: $(STAMP)
 	$(BIN)/wearlife demo -o $(DEMO_OUT) --overwrite
 
-## test: set up with test extras, lint, and run the test suite
-test: $(STAMP)
+## test: set up with test and hydro extras, lint, and run the test suite
+test: $(HYDRO)
 	$(BIN)/ruff check src tests benchmarks scripts
 	$(BIN)/python -m pytest -q
 
