@@ -24,7 +24,7 @@ from wearlife.cli import main
 from wearlife.config import parse_case
 from wearlife.errors import InputError
 from wearlife.hydro.buoy import file_fit
-from wearlife.hydro.dataset import heave_coefficients, select_dofs
+from wearlife.hydro.dataset import heave_coefficients, select_dofs, with_ogilvie_added_mass_inf
 from wearlife.hydro.fit_quality import RadiationFitWarning, check_fits
 from wearlife.hydro.load import load_hydrodynamics
 from wearlife.hydro.retardation import retardation_function
@@ -185,3 +185,17 @@ def test_bad_fit_settings_exit_2_with_one_line(tmp_path, capsys, text, field):
     assert "Traceback" not in err
     assert len(err.strip().splitlines()) == 1
     assert not out.exists()
+
+
+def test_ogilvie_added_mass_inf_makes_the_spar_surge_kernel_fittable():
+    """The file's A(inf) of the RM3 spar in surge is not consistent with its A(omega) and
+    B(omega): no stable causal fit reaches it (errors near 100 %); Ogilvie's A(inf) from the
+    same data is, and the fit meets the 5 % / 5 % bounds."""
+    ds = select_dofs(load_hydrodynamics(RM3, rho=1000.0), ["spar__Surge"])
+    consistent = with_ogilvie_added_mass_inf(ds)
+    assert "Ogilvie" in consistent["added_mass_inf"].attrs["source"]
+    (file_fit_,) = fit_radiation_mimo(ds, "auto").fits
+    (ogilvie_fit,) = fit_radiation_mimo(consistent, "auto").fits
+    assert file_fit_.frequency_error > 0.5
+    assert ogilvie_fit.frequency_error < 0.05
+    assert ogilvie_fit.time_error < 0.05
