@@ -96,8 +96,37 @@ class WaveComponents:
         return out
 
 
-@njit(cache=True)
+#: Samples per block of :func:`harmonic_sum` on an equally spaced grid.
+_BLOCK = 256
+
+
 def harmonic_sum(
+    time: np.ndarray, omega: np.ndarray, amplitude: np.ndarray, phase: np.ndarray
+) -> np.ndarray:
+    r"""Sum of harmonics :math:`\sum_i a_i \cos(\omega_i t + \varphi_i)` at each time.
+
+    On the equally spaced grid :math:`t_k = k\,\Delta t` (``np.arange(n) * dt``, how the
+    excitation and output grids are built) the sum is evaluated in blocks of
+    :math:`B` samples from the addition theorem,
+
+    .. math:: a_i\cos(\omega_i (t_0 + j\Delta t) + \varphi_i) = c_i \cos(\omega_i j\Delta t)
+              - s_i \sin(\omega_i j\Delta t),
+
+    with :math:`c_i + \mathrm{i}\,s_i = a_i e^{\mathrm{i}(\omega_i t_0 + \varphi_i)}` once
+    per block and the rotations :math:`\omega_i j \Delta t` once per call: about
+    :math:`N (B + 2n/B)` trigonometric evaluations instead of :math:`N n`, for any
+    frequencies (equally or randomly spaced). It agrees with the direct sum to rounding
+    (the phases differ by the rounding of :math:`\omega_i t`, ~1e-13 rad at
+    :math:`\omega t \sim 10^3`). Any other times get the direct sum.
+    """
+    t = np.ascontiguousarray(time, dtype=float)
+    if t.size > _BLOCK and np.array_equal(t, np.arange(t.size) * t[1]):
+        return _harmonic_sum_uniform(t.size, float(t[1]), omega, amplitude, phase, _BLOCK)
+    return _harmonic_sum_direct(t, omega, amplitude, phase)
+
+
+@njit(cache=True)
+def _harmonic_sum_direct(
     time: np.ndarray, omega: np.ndarray, amplitude: np.ndarray, phase: np.ndarray
 ) -> np.ndarray:
     """Sum of harmonics sum_i a_i cos(omega_i t + phi_i) at each time (compiled)."""
@@ -107,6 +136,36 @@ def harmonic_sum(
         for i in range(omega.size):
             s += amplitude[i] * math.cos(omega[i] * time[k] + phase[i])
         out[k] = s
+    return out
+
+
+@njit(cache=True)
+def _harmonic_sum_uniform(
+    n: int, dt: float, omega: np.ndarray, amplitude: np.ndarray, phase: np.ndarray, block: int
+) -> np.ndarray:
+    """The sum at t_k = k dt, k < n, blockwise by the addition theorem (compiled)."""
+    m = omega.size
+    rot_c = np.empty((block, m))
+    rot_s = np.empty((block, m))
+    for j in range(block):
+        for i in range(m):
+            arg = omega[i] * (j * dt)
+            rot_c[j, i] = math.cos(arg)
+            rot_s[j, i] = math.sin(arg)
+    c = np.empty(m)
+    s = np.empty(m)
+    out = np.empty(n)
+    for k0 in range(0, n, block):
+        t0 = k0 * dt
+        for i in range(m):
+            arg = omega[i] * t0 + phase[i]
+            c[i] = amplitude[i] * math.cos(arg)
+            s[i] = amplitude[i] * math.sin(arg)
+        for j in range(min(block, n - k0)):
+            acc = 0.0
+            for i in range(m):
+                acc += c[i] * rot_c[j, i] - s[i] * rot_s[j, i]
+            out[k0 + j] = acc
     return out
 
 
