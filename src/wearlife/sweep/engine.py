@@ -46,7 +46,7 @@ from wearlife.results import write_json
 
 log = logging.getLogger(__name__)
 
-__all__ = ["SweepTask", "run_sweep", "state_seed"]
+__all__ = ["SharedCluster", "SweepTask", "run_sweep", "shared_cluster", "state_seed"]
 
 
 def state_seed(base_seed: int, index: int) -> int:
@@ -142,6 +142,7 @@ def run_sweep(
     processes: bool = True,
     description: str = "sweep",
     on_workers: Callable[[int], None] | None = None,
+    cluster: SharedCluster | None = None,
 ) -> dict[str, dict]:
     """Run ``func(task.payload)`` for every task; write each result as it finishes.
 
@@ -168,6 +169,10 @@ def run_sweep(
         scheduler's worker count with ``scheduler``), before the first case runs.
     description : str
         Label of the progress bar.
+    cluster : SharedCluster, optional
+        The LocalCluster to run on (started at its first use) instead of one of this call's
+        own, so that several calls pay the workers' start (imports, compiled kernels, per
+        process caches) once; ignored with ``scheduler`` or when serial.
 
     Returns
     -------
@@ -213,8 +218,58 @@ def run_sweep(
                 finish(t, *_evaluate(func, t.payload))
                 advance()
         elif todo:
+            if scheduler is None and cluster is not None:
+                scheduler = cluster.address()
             _run_dask(func, todo, finish, advance, workers, scheduler, processes, on_workers)
     return {k: records[k] for k in keys}
+
+
+class SharedCluster:
+    """A dask ``LocalCluster`` shared by several :func:`run_sweep` calls, started when first used.
+
+    Made by :func:`shared_cluster`, which closes it.
+    """
+
+    def __init__(self, workers: int, processes: bool) -> None:
+        self._workers = workers
+        self._processes = processes
+        self._cluster: Any = None
+
+    def address(self) -> str:
+        """The scheduler's address, starting the cluster on the first call."""
+        if self._cluster is None:
+            distributed = _import_distributed()
+            with _quiet_dask():
+                self._cluster = distributed.LocalCluster(**_local(self._workers, self._processes))
+        return self._cluster.scheduler_address
+
+    def close(self) -> None:
+        """Stop the cluster if it was started."""
+        if self._cluster is not None:
+            with _quiet_dask():
+                self._cluster.close()
+            self._cluster = None
+
+
+@contextmanager
+def shared_cluster(workers: int, processes: bool = True) -> Iterator[SharedCluster]:
+    """A :class:`SharedCluster` of ``workers`` single-threaded workers, closed on exit."""
+    cluster = SharedCluster(workers, processes)
+    try:
+        yield cluster
+    finally:
+        cluster.close()
+
+
+def _local(workers: int, processes: bool) -> dict[str, Any]:
+    """LocalCluster arguments: single-threaded workers, no dashboard, quiet logs."""
+    return dict(
+        n_workers=workers,
+        threads_per_worker=1,
+        processes=processes,
+        dashboard_address=None,
+        silence_logs=logging.ERROR,
+    )
 
 
 def _import_distributed() -> Any:
@@ -381,13 +436,7 @@ def _client(distributed: Any, workers: int, scheduler: str | None, processes: bo
             yield client
         return
     with (
-        distributed.LocalCluster(
-            n_workers=workers,
-            threads_per_worker=1,
-            processes=processes,
-            dashboard_address=None,
-            silence_logs=logging.ERROR,
-        ) as cluster,
+        distributed.LocalCluster(**_local(workers, processes)) as cluster,
         distributed.Client(cluster) as client,
     ):
         yield client

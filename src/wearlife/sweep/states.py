@@ -35,7 +35,7 @@ from wearlife.reliability.long_term import (
     combine_replicates,
     operates,
 )
-from wearlife.sweep.engine import SweepTask, run_sweep, state_seed
+from wearlife.sweep.engine import SweepTask, run_sweep, shared_cluster, state_seed
 from wearlife.waves.scatter import (
     ScatterDiagram,
     SeaState,
@@ -216,35 +216,45 @@ def sweep_sea_states(
     ]
     folder = Path(outdir) / STATES_DIR
     used: list[int] = []
-    records = run_sweep(
-        evaluate_state,
-        tasks,
-        folder,
-        processes=processes,
-        description="sea states",
-        on_workers=used.append,
-        **kw,
-    )
-    first = [StateResult.from_dict(records[t.key]["result"]) for t in tasks]
-    replicated = _replicated(diagram, first, replicated_states) if seeds_per_state > 1 else []
-    extra = [
-        (i, state_task(model, config, states[i], index=i, replicate=j, seed=seed, operating=True))
-        for i in replicated
-        for j in range(1, seeds_per_state)
-    ]
-    more = (
-        run_sweep(
+    # one cluster for both passes: its workers start (imports, compiled kernels, the
+    # radiation fit) once, not again for the further records
+    with shared_cluster(workers, processes) as cluster:
+        records = run_sweep(
             evaluate_state,
-            [t for _, t in extra],
+            tasks,
             folder,
             processes=processes,
-            description="more seeds",
+            description="sea states",
             on_workers=used.append,
+            cluster=cluster,
             **kw,
         )
-        if extra
-        else {}
-    )
+        first = [StateResult.from_dict(records[t.key]["result"]) for t in tasks]
+        replicated = _replicated(diagram, first, replicated_states) if seeds_per_state > 1 else []
+        extra = [
+            (
+                i,
+                state_task(
+                    model, config, states[i], index=i, replicate=j, seed=seed, operating=True
+                ),
+            )
+            for i in replicated
+            for j in range(1, seeds_per_state)
+        ]
+        more = (
+            run_sweep(
+                evaluate_state,
+                [t for _, t in extra],
+                folder,
+                processes=processes,
+                description="more seeds",
+                on_workers=used.append,
+                cluster=cluster,
+                **kw,
+            )
+            if extra
+            else {}
+        )
     by_state: dict[int, list[StateResult]] = {i: [r] for i, r in enumerate(first)}
     seconds = [float(records[t.key]["elapsed_s"]) for t in tasks]
     for i, t in extra:
