@@ -160,3 +160,42 @@ def test_wear_coefficient_by_regime_applied_lengthens_the_life(tmp_path):
     assert lives["true"][0] > 1.5 * sweep_life  # the film carries most of the sliding
     # each run's budget names the other model's effect, with opposite signs
     assert lives["false"][1]["effect_hours"] > 0 > lives["true"][1]["effect_hours"]
+
+
+def test_further_records_run_on_the_same_cluster_with_the_serial_numbers(tmp_path, monkeypatch):
+    distributed = pytest.importorskip("dask.distributed")
+    started = []
+    local_cluster = distributed.LocalCluster
+
+    def counted(**kw):
+        started.append(kw["n_workers"])
+        return local_cluster(**kw)
+
+    monkeypatch.setattr(distributed, "LocalCluster", counted)
+    cfg = buoy_case(tmp_path, spectrum=REALISATION).config
+    kw = dict(seed=7, seeds_per_state=3, replicated_states=2, progress=False)
+    serial = sweep_sea_states(linear_buoy.state_model, cfg, DIAGRAM, tmp_path / "w1", **kw)
+    dask2 = sweep_sea_states(
+        linear_buoy.state_model,
+        cfg,
+        DIAGRAM,
+        tmp_path / "w2",
+        workers=2,
+        processes=False,
+        **kw,
+    )
+    assert started == [2]  # both passes on one cluster of two workers
+    assert dask2.records_computed == serial.records_computed == 4
+    assert [r.as_dict() for r in dask2.results] == [r.as_dict() for r in serial.results]
+    resumed = sweep_sea_states(
+        linear_buoy.state_model,
+        cfg,
+        DIAGRAM,
+        tmp_path / "w2",
+        workers=2,
+        processes=False,
+        resume=True,
+        **kw,
+    )
+    assert resumed.computed == resumed.records_computed == 0
+    assert started == [2]  # nothing left to compute: no cluster started

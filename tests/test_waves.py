@@ -15,7 +15,12 @@ from wearlife.waves.spectra import (
     pierson_moskowitz_peak,
     spectral_moment,
 )
-from wearlife.waves.synthesis import RepeatPeriodWarning, discretise, warn_if_repeating
+from wearlife.waves.synthesis import (
+    RepeatPeriodWarning,
+    discretise,
+    harmonic_sum,
+    warn_if_repeating,
+)
 
 WIDE = np.linspace(1e-3, 60.0, 400_000)
 
@@ -136,3 +141,27 @@ def test_spectrum_rejects_bad_input(hs, period, field):
     with pytest.raises(InputError) as err:
         modified_pierson_moskowitz(WIDE[:10], hs, period)
     assert err.value.field == field
+
+
+@pytest.mark.parametrize("random_spacing", [False, True])
+def test_blockwise_sum_on_a_grid_is_the_direct_sum_to_rounding(random_spacing):
+    # the addition theorem per block against a cos per sample and harmonic, over a 1500 s
+    # record (omega t up to ~3400 rad) whose length is no multiple of the block
+    sea = discretise(
+        lambda w: jonswap(w, 2.0, 9.0),
+        n_harmonics=200,
+        omega_min=0.25,
+        omega_max=2.25,
+        seed=11,
+        random_spacing=random_spacing,
+    )
+    t = np.arange(30_003) * 0.05
+    direct = np.array(
+        [np.sum(sea.amplitude * np.cos(sea.omega * tk + sea.phase)) for tk in t[::97]]
+    )
+    fast = harmonic_sum(t, sea.omega, sea.amplitude, sea.phase)
+    scale = np.sum(sea.amplitude)
+    assert np.max(np.abs(fast[::97] - direct)) < 1e-12 * scale
+    # times off the grid t_k = k dt take the direct sum, which agrees with the grid's
+    shifted = harmonic_sum(t + 1e-9, sea.omega, sea.amplitude, sea.phase)
+    assert np.max(np.abs(shifted - fast)) < 1e-8 * scale
