@@ -498,7 +498,111 @@ def _scenarios() -> list[Case]:
             ]
         )
 
+    _round_three(add)
     return cases
+
+
+def _manifest_folder(tmp: Path, output: dict) -> Path:
+    """A results folder received from somebody else: its summary.json lists ``output``."""
+    out = tmp / "out"
+    out.mkdir()
+    (out / "summary.json").write_text(json.dumps({"wearlife_version": "0", "output": output}))
+    (tmp / "victim.txt").write_text("not wearlife's")
+    return out
+
+
+def _report_folder(tmp: Path, summary: object | bytes) -> list[str]:
+    out = tmp / "res"
+    out.mkdir()
+    data = summary if isinstance(summary, bytes) else json.dumps(summary).encode()
+    (out / "summary.json").write_bytes(data)
+    return ["report", str(out), "-o", str(tmp / "page.html")]
+
+
+def _swept(tmp: Path) -> Path:
+    """A finished two-state sweep of the linear_buoy case in ``tmp/out``."""
+    from wearlife.cli import main
+
+    case = buoy_case(tmp)
+    assert main(_sweep(case, tmp)) == 0
+    return case
+
+
+def _round_three(add) -> None:
+    """Issue 28's cases: --overwrite and its manifest, outputs that are inputs, the report."""
+
+    for label, output in (
+        ("a '../victim.txt' entry", {"files": ["summary.json", "../victim.txt"]}),
+        ("an absolute entry", {"files": ["{tmp}/victim.txt"]}),
+        ("folders = ['..']", {"files": ["summary.json"], "folders": [".."]}),
+        ("a non-string entry", {"files": [["summary.json"]]}),
+        ("files that is a string", {"files": "summary.json"}),
+        ("an entry of another name", {"files": ["victim.txt"]}),
+    ):
+
+        def build(tmp, output=output):
+            text = json.dumps(output).replace("{tmp}", str(tmp))
+            out = _manifest_folder(tmp, json.loads(text))
+            return Scenario(_run(record_case(tmp), out, "--overwrite"))
+
+        add(f"--overwrite with a manifest holding {label}", "folders")(build)
+
+    @add("--overwrite with states linked out of the folder", "folders")
+    def _(tmp):
+        out = _manifest_folder(tmp, {"files": ["summary.json"], "folders": []})
+        (tmp / "elsewhere").mkdir()
+        (tmp / "elsewhere" / "mine.json").write_text("{}")
+        (out / "states").symlink_to(tmp / "elsewhere")
+        case = buoy_case(tmp)
+        return Scenario(
+            _sweep(case, tmp, "--overwrite"),
+            expect=0,
+            check=lambda stdout: _ran(stdout) and (tmp / "elsewhere" / "mine.json").is_file(),
+        )
+
+    @add("run -o the case's own folder --overwrite", "folders")
+    def _(tmp):
+        return Scenario(_run(record_case(tmp), tmp, "--overwrite"))
+
+    @add("reliability --from DIR -o DIR --overwrite", "folders")
+    def _(tmp):
+        case = _swept(tmp)
+        out = str(tmp / "out")
+        return Scenario(["reliability", str(case), "--from", out, "-o", out, "--overwrite"])
+
+    @add("report DIR -o DIR/summary.json --overwrite", "report")
+    def _(tmp):
+        case = record_case(tmp)
+        from wearlife.cli import main
+
+        assert main(_run(case, tmp / "out")) == 0
+        out = tmp / "out"
+        return Scenario(["report", str(out), "-o", str(out / "summary.json"), "--overwrite"])
+
+    @add("report -o an existing folder", "report")
+    def _(tmp):
+        argv = _report_folder(tmp, {"case": {"kind": "wear_record"}})
+        (tmp / "page.html").mkdir()
+        return Scenario(argv)
+
+    @add("report -o into a missing folder", "report")
+    def _(tmp):
+        argv = _report_folder(tmp, {"case": {"kind": "wear_record"}})
+        return Scenario([*argv[:-1], str(tmp / "missing" / "page.html")])
+
+    for label, summary in (
+        ("a JSON list", [1, 2]),
+        ("not UTF-8", b'{"case": "\xff\xfe"}'),
+        ("a string life", {"long_term": {"life": {"hours": "long"}}, "sweep": {}}),
+        (
+            "an energy table lacking keys",
+            {"case": {"kind": "wec"}, "energy": {"generator_mean_power": 1.0}},
+        ),
+        ("case a string", {"case": "wec"}),
+    ):
+        add(f"report on a summary.json that is {label}", "report")(
+            lambda tmp, summary=summary: Scenario(_report_folder(tmp, summary))
+        )
 
 
 @contextmanager

@@ -12,6 +12,11 @@
   files wearlife names ``summary.json``, ``*.nc``, ``*.png``, ``scatter.csv``,
   ``states/*.json``; a folder wearlife did not write: nothing but the files it writes), and
   ``resume`` is refused unless the folder is a sweep of the same case kind;
+* the manifest is trusted only as far as it names files wearlife writes *inside* the folder
+  (:func:`check_manifest`: a plain name ``*.json``/``*.nc``/``*.png``/``*.csv`` or one in a
+  plain sub-folder, no ``..``, no absolute path, no link out of the folder); a folder received
+  from somebody else cannot make ``overwrite`` remove anything outside it;
+* an output folder that is, or contains, one of the command's inputs is refused;
 * temporary files ``.*.tmp`` left by a killed write are removed;
 * when the command fails or is interrupted, what it wrote is removed, and so is the folder if it
   created it; a sweep keeps its finished sea states for ``--resume``.
@@ -22,6 +27,7 @@ from __future__ import annotations
 import fcntl
 import json
 import os
+import re
 import shutil
 from collections.abc import Iterable, Iterator
 from contextlib import contextmanager
@@ -37,6 +43,10 @@ SUMMARY_FILE = "summary.json"
 #: ``wearlife_version`` or a sweep's states) may hold, cleared by ``overwrite``.
 LEGACY_PATTERNS = ("summary.json", "*.nc", "*.png", "scatter.csv", "states/*.json")
 _BOOKKEEPING = {LOCK_FILE}
+#: A file name wearlife writes (datasets, figures, summaries, state records, the scatter).
+_FILE_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]*\.(json|nc|png|csv)")
+#: A sub-folder name wearlife writes (a sweep's ``states``).
+_FOLDER_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_-]*")
 
 
 @dataclass
@@ -67,13 +77,18 @@ class OutputFolder:
         else:
             folders = set()  # files of somebody else: only those this command writes change
         for folder in folders:
-            names |= {str(p.relative_to(self.path)) for p in (self.path / folder).glob("*.json")}
+            if not (self.path / folder).is_symlink():
+                names |= {
+                    str(p.relative_to(self.path)) for p in (self.path / folder).glob("*.json")
+                }
+        root = self.path.resolve()
         for name in sorted(names - self.written):
             target = self.path / name
-            if target.is_file() or target.is_symlink():
-                target.unlink()
+            if _inside(target, root) and (target.is_symlink() or target.is_file()):
+                target.unlink()  # a link itself, never what it points to
         for folder in folders:
-            _remove_if_empty(self.path / folder)
+            if _inside(self.path / folder / "x", root):
+                _remove_if_empty(self.path / folder)
         self.previous = None
 
     @property
@@ -100,6 +115,67 @@ class OutputFolder:
         written = write_results(full, self.path)
         self.record(written)
         return written
+
+
+def _inside(target: Path, root: Path) -> bool:
+    """Whether ``target``'s folder is ``root`` or a real (not linked) sub-folder of it."""
+    parent = target.parent
+    while parent != root and parent.resolve() != root:
+        if parent.is_symlink() or parent == parent.parent:
+            return False
+        parent = parent.parent
+    return True
+
+
+def check_manifest(folder: Path, manifest: dict) -> None:
+    """Refuse a manifest that names anything but files wearlife writes inside ``folder``.
+
+    Raises
+    ------
+    InputError
+        An entry of ``output.files`` or ``output.folders`` that is not a string, is absolute,
+        holds ``..``, is not a name wearlife writes (``*.json``, ``*.nc``, ``*.png``,
+        ``*.csv``, in the folder or one plain sub-folder), or lies behind a symbolic link.
+    """
+    where = f"{folder / SUMMARY_FILE} output"
+    allowed = (
+        "must name files wearlife writes inside the folder (NAME.json/.nc/.png/.csv or "
+        "FOLDER/NAME.json; no '..', no absolute path, no link); refusing to replace it"
+    )
+    folders = manifest.get("folders", [])
+    files = manifest.get("files", [])
+    if not isinstance(folders, list):
+        raise InputError(f"{where}.folders", folders, allowed)
+    if not isinstance(files, list):
+        raise InputError(f"{where}.files", files, allowed)
+    for entry in folders:
+        if not (isinstance(entry, str) and _FOLDER_NAME.fullmatch(entry)):
+            raise InputError(f"{where}.folders", entry, allowed)
+        if (folder / entry).is_symlink():
+            raise InputError(f"{where}.folders", entry, allowed)
+    for entry in files:
+        parts = entry.split("/") if isinstance(entry, str) else []
+        if not (
+            1 <= len(parts) <= 2
+            and _FILE_NAME.fullmatch(parts[-1])
+            and all(_FOLDER_NAME.fullmatch(p) for p in parts[:-1])
+        ):
+            raise InputError(f"{where}.files", entry, allowed)
+        if len(parts) == 2 and (folder / parts[0]).is_symlink():
+            raise InputError(f"{where}.files", entry, allowed)
+
+
+def check_not_input(out: Path, inputs: Iterable[Path]) -> None:
+    """Refuse an output folder that is, or contains, one of the command's inputs."""
+    root = out.resolve()
+    for given in inputs:
+        path = Path(given).resolve()
+        if path == root or root in path.parents:
+            raise InputError(
+                "--output",
+                str(out),
+                f"is or contains the input {given}; choose a folder apart from the inputs",
+            )
 
 
 def _written_by_wearlife(folder: Path) -> bool:
@@ -138,6 +214,7 @@ def claim_output(
     overwrite: bool = False,
     resume: bool = False,
     folders: tuple[str, ...] = (),
+    inputs: Iterable[Path] = (),
 ) -> Iterator[OutputFolder]:
     """Claim ``path`` as the output folder of ``command`` for the duration of the block.
 
@@ -157,6 +234,8 @@ def claim_output(
     folders : tuple of str
         Sub-folders whose ``*.json`` files the command writes itself (a sweep's ``states``);
         they are kept when the command fails.
+    inputs : iterable of pathlib.Path
+        Files and folders the command reads; an output that is or contains one is refused.
 
     Raises
     ------
@@ -165,6 +244,7 @@ def claim_output(
     """
     out = Path(path)
     _check_usable(out)
+    check_not_input(out, inputs)
     created = None if out.exists() else _make_folder(out)
     try:
         lock = _lock(out)
@@ -174,6 +254,8 @@ def claim_output(
     claimed = None
     try:
         manifest = read_manifest(out)
+        if manifest is not None and (overwrite or resume):
+            check_manifest(out, manifest)
         _check_contents(out, manifest, command, kind, overwrite=overwrite, resume=resume)
         _remove_temporaries(out, folders)
         claimed = OutputFolder(

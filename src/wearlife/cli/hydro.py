@@ -139,7 +139,8 @@ def import_file(
             raise InputError("--body", None, f"{path.name} holds several: {', '.join(bodies(ds))}")
         coeffs = dataset_heave_coefficients(ds, dof)
         head = {"file": str(path), "body": body, "dof": resolve_dof(ds, dof)}
-    with claim_output(output, command="hydro import", overwrite=overwrite) as folder:
+    inputs = [p for p in (path, mesh) if p is not None]
+    with claim_output(output, command="hydro import", overwrite=overwrite, inputs=inputs) as folder:
         written = _write(coeffs, order, head, folder)
     console.print(f"[green]wrote {len(written)} files to {folder.path}[/green]")
 

@@ -23,10 +23,24 @@ def report(
     overwrite: bool = typer.Option(False, "--overwrite", help="Replace an existing file."),
 ) -> None:
     """Write one HTML page: summary tables, figures, energy budget and the PTO bond graph."""
+    if output.is_dir():
+        raise InputError("--output", str(output), "is a folder; name an .html file")
+    if not output.absolute().parent.is_dir():
+        raise InputError("--output", str(output), "its folder does not exist")
+    if _inside(output, folder) and output.suffix.lower() != ".html":
+        raise InputError(
+            "--output",
+            str(output),
+            f"lies in the folder {folder} the page reads and is not an .html file; "
+            "name an .html file",
+        )
     if output.exists() and not overwrite:
         raise InputError("--output", str(output), "file exists; pass --overwrite to replace")
-    if output.exists() and output.is_dir():
-        raise InputError("--output", str(output), "is a folder; name an .html file")
     page = build_report(folder)
     atomic_write_text(output, page)
     console.print(f"[green]wrote {output} ({len(page) / 1e6:.2f} MB)[/green]")
+
+
+def _inside(path: Path, folder: Path) -> bool:
+    """Whether ``path`` lies in ``folder`` or below it (links resolved)."""
+    return folder.resolve() in path.resolve().parents

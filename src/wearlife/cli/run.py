@@ -15,7 +15,7 @@ from wearlife.cli import options
 from wearlife.cli.app import app, console, err_console
 from wearlife.cli.progress_bar import RichReporter
 from wearlife.cli.summary_table import print_summary
-from wearlife.config import LoadedCase, load_case
+from wearlife.config import LoadedCase, case_inputs, load_case
 from wearlife.config.guards import check_cost
 from wearlife.outdir import claim_output
 from wearlife.residuals import check_residuals
@@ -35,7 +35,9 @@ def execute_parsed(loaded: LoadedCase, output: Path, overwrite: bool, force: boo
     """Run and write a validated case; nothing is written when the run fails."""
     check_cost(loaded.kind, loaded.config, force=force)
     log.info("case %s: kind %s, %s", loaded.path, loaded.kind, loaded.config.case.name)
-    with claim_output(output, command="run", kind=loaded.kind, overwrite=overwrite) as folder:
+    with claim_output(
+        output, command="run", kind=loaded.kind, overwrite=overwrite, inputs=case_inputs(loaded)
+    ) as folder:
         start = time.perf_counter()
         with progress.reporting_to(RichReporter(err_console)):
             result = run_case(loaded)

@@ -19,7 +19,7 @@ from rich.table import Table
 from wearlife.cli import options
 from wearlife.cli.app import app, console
 from wearlife.cli.reliability_tables import print_reliability
-from wearlife.config import LoadedCase, load_case
+from wearlife.config import LoadedCase, case_inputs, load_case
 from wearlife.config.guards import check_cost
 from wearlife.constants import SECONDS_PER_HOUR
 from wearlife.errors import InputError, check_positive
@@ -215,6 +215,7 @@ def sweep(
         overwrite=overwrite,
         resume=resume,
         folders=(STATES_DIR,),
+        inputs=[*case_inputs(loaded), *([] if scatter is None else [scatter])],
     ) as folder:
         if resume:
             _check_same_diagram(output / SCATTER_FILE, diagram)
@@ -358,7 +359,11 @@ def reliability(
     expected = case_fingerprints(state_model_for(loaded.kind), cfg)
     sweep_summary, diagram, results = read_sweep(sweep_dir, expected)
     with claim_output(
-        output, command="reliability", kind=loaded.kind, overwrite=overwrite
+        output,
+        command="reliability",
+        kind=loaded.kind,
+        overwrite=overwrite,
+        inputs=[*case_inputs(loaded), sweep_dir],
     ) as folder:
         _reliability(loaded, spec, sweep_dir, sweep_summary, diagram, results, folder)
 

@@ -16,6 +16,7 @@ from pydantic import BaseModel, ValidationError
 
 from wearlife.config import diesel, guards, linear_buoy, record, wec, wec_bodies, wec_linear
 from wearlife.config.base import CaseMeta, Model, to_input_error
+from wearlife.config.inputs import input_files
 from wearlife.errors import InputError
 
 #: Case kind -> schema. A new case kind adds one entry here.
@@ -41,6 +42,11 @@ class LoadedCase:
         """Absolute path of a file named in the case, relative to the case file's folder."""
         candidate = Path(relative).expanduser()
         return candidate if candidate.is_absolute() else (self.path.parent / candidate).resolve()
+
+
+def case_inputs(loaded: LoadedCase) -> list[Path]:
+    """The case file and every file it reads (an output folder must hold none of them)."""
+    return [loaded.path, *input_files(loaded.config, loaded.path.parent)]
 
 
 def parse_case(data: dict, path: Path) -> LoadedCase:

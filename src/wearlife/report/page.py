@@ -169,8 +169,28 @@ def build_report(folder: str | Path) -> str:
         raise InputError("DIR", str(root), "is not a wearlife result folder (no summary.json)")
     try:
         summary = json.loads(summary_path.read_text(encoding="utf-8"))
+    except UnicodeDecodeError:
+        raise InputError("DIR", str(summary_path), "cannot be read (not UTF-8 text)") from None
     except (OSError, json.JSONDecodeError) as exc:
         raise InputError("DIR", str(summary_path), f"cannot be read ({exc})") from None
+    if not isinstance(summary, dict) or not isinstance(summary.get("case", {}), dict):
+        raise InputError(
+            "DIR",
+            str(summary_path),
+            "is not a summary wearlife wrote (a JSON object with a case table)",
+        )
+    try:
+        return _page(root, summary)
+    except (KeyError, TypeError, ValueError, AttributeError, IndexError) as exc:
+        raise InputError(
+            "DIR",
+            str(summary_path),
+            f"is not a summary wearlife wrote ({type(exc).__name__}: {exc} in its tables)",
+        ) from None
+
+
+def _page(root: Path, summary: dict[str, Any]) -> str:
+    """The HTML page of ``summary`` (a result folder's summary.json) and the folder's figures."""
     kind = folder_kind(summary)
     case = summary.get("case", {})
     title = f"wearlife {kind}: {case.get('name', root.name)}"

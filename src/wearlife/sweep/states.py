@@ -27,6 +27,7 @@ from typing import Any
 import numpy as np
 from pydantic import BaseModel
 
+from wearlife.config.inputs import input_digests
 from wearlife.config.long_term import LongTermSection
 from wearlife.errors import InputError
 from wearlife.reliability.long_term import (
@@ -104,21 +105,26 @@ def _fingerprint(
     # the tables that do not change a state's result are left out, so that editing the
     # reliability inputs or the case name keeps a finished sweep resumable; of [long_term]
     # only what a case kind adds to the shared table (e.g. the per-state duration) counts,
-    # the shared fields acting through the sea state, seed and operating flag
+    # the shared fields acting through the sea state, seed and operating flag; the content
+    # (SHA-256) of every file the case reads (BEM files, records) counts, not only its name
+    dumped = config.model_dump(
+        mode="json",
+        exclude={
+            "case": True,
+            "reliability": True,
+            "long_term": set(LongTermSection.model_fields),
+        },
+    )
     data = {
         "model": f"{model.__module__}.{model.__qualname__}",
-        "config": config.model_dump(
-            mode="json",
-            exclude={
-                "case": True,
-                "reliability": True,
-                "long_term": set(LongTermSection.model_fields),
-            },
-        ),
+        "config": dumped,
         "sea_state": [sea_state.hs, sea_state.period, sea_state.period_kind],
         "seed": seed,
         "operating": operating,
     }
+    files = input_digests(dumped)
+    if files:  # (a case that reads no file keeps the fingerprint it had before)
+        data["files"] = files
     return hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()
 
 
