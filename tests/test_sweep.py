@@ -216,3 +216,33 @@ def test_missing_openturns_names_the_extra(monkeypatch):
     monkeypatch.setitem(sys.modules, "openturns", None)
     with pytest.raises(ImportError, match=r"wearlife\[reliability\]"):
         import_openturns()
+
+
+def test_resume_fingerprint_covers_the_content_of_the_files_a_case_reads(tmp_path):
+    """A changed BEM file changes every state's fingerprint (its name alone did not)."""
+    import shutil
+    import tomllib
+
+    from wearlife.config import parse_case
+    from wearlife.sweep.registry import state_model_for
+    from wearlife.sweep.states import case_fingerprints
+    from wearlife.waves.scatter import SeaState
+
+    data_dir = Path(__file__).resolve().parents[1] / "src" / "wearlife" / "data"
+    shutil.copy(data_dir / "hemisphere_heave.nc", tmp_path / "bem.nc")
+    data = tomllib.loads((data_dir / "wec_sphere.toml").read_text())
+    data["buoy"].update(hydrodynamics="bem.nc", hydrostatics="linear")
+    data["long_term"] = {"scatter": "scatter.csv"}
+
+    def fingerprint() -> str:
+        loaded = parse_case(data, tmp_path / "case.toml")
+        expected = case_fingerprints(state_model_for(loaded.kind), loaded.config)
+        return expected(SeaState(hs=1.5, period=8.0, period_kind="Tz"), 0, 0)
+
+    before = fingerprint()
+    assert fingerprint() == before  # the same content: the same fingerprint
+    original = (tmp_path / "bem.nc").read_bytes()
+    (tmp_path / "bem.nc").write_bytes(original + b"\0")
+    assert fingerprint() != before
+    (tmp_path / "bem.nc").write_bytes(original)
+    assert fingerprint() == before
