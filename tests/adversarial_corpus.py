@@ -499,6 +499,7 @@ def _scenarios() -> list[Case]:
         )
 
     _round_three(add)
+    _malformed_inputs(add)
     return cases
 
 
@@ -602,6 +603,107 @@ def _round_three(add) -> None:
     ):
         add(f"report on a summary.json that is {label}", "report")(
             lambda tmp, summary=summary: Scenario(_report_folder(tmp, summary))
+        )
+
+
+def _wamit(tmp: Path, edit: Callable[[list[str]], list[str]]) -> list[str]:
+    """``hydro import`` of the shipped WAMIT RM3 file with its lines edited."""
+    lines = (DATA / "rm3_wamit.out").read_text().splitlines()
+    (tmp / "rm3.out").write_text("\n".join(edit(lines)) + "\n")
+    return ["hydro", "import", str(tmp / "rm3.out"), "--body", "float", "-o", str(tmp / "out")]
+
+
+def _replace_line(lines: list[str], start: str, new: str) -> list[str]:
+    k = next(i for i, line in enumerate(lines) if line.strip().startswith(start))
+    return [*lines[:k], new, *lines[k + 1 :]]
+
+
+def _cut_in_last_excitation(lines: list[str]) -> list[str]:
+    """The file cut two rows into the exciting forces of its last period."""
+    last = max(i for i, line in enumerate(lines) if "DIFFRACTION EXCITING" in line)
+    row = next(i for i in range(last, len(lines)) if lines[i].strip()[:1].isdigit())
+    return lines[: row + 2]
+
+
+def _capytaine(tmp: Path, edit: Callable | None = None) -> list[str]:
+    """``hydro import`` of a small capytaine-layout heave dataset (``edit`` applied)."""
+    import numpy as np
+    import xarray as xr
+
+    w = np.linspace(0.2, 3.0, 15)
+    dof = ["Heave"]
+    a = (1e5 + 2e4 / (1 + w**2))[:, None, None]
+    b = (5e4 * w**2 * np.exp(-(w**2)))[:, None, None]
+    f = np.stack([1e5 * np.exp(-w / 2), 1e4 * w])[:, :, None, None]  # (complex, omega, dir, dof)
+    ds = xr.Dataset(
+        {
+            "added_mass": (("omega", "radiating_dof", "influenced_dof"), a),
+            "radiation_damping": (("omega", "radiating_dof", "influenced_dof"), b),
+            "hydrostatic_stiffness": (("influenced_dof", "radiating_dof"), [[7.9e5]]),
+            "inertia_matrix": (("influenced_dof", "radiating_dof"), [[2.7e5]]),
+            "excitation_force": (("complex", "omega", "wave_direction", "influenced_dof"), f),
+        },
+        coords={
+            "omega": w,
+            "radiating_dof": dof,
+            "influenced_dof": dof,
+            "wave_direction": [0.0],
+            "complex": ["re", "im"],
+            "rho": 1025.0,
+            "g": 9.81,
+            "water_depth": np.inf,
+        },
+    )
+    if edit is not None:
+        ds = edit(ds)
+    ds.to_netcdf(tmp / "bem.nc", engine="h5netcdf")
+    return ["hydro", "import", str(tmp / "bem.nc"), "-o", str(tmp / "out"), "--order", "2"]
+
+
+def _malformed_inputs(add) -> None:
+    """Issue 28's malformed BEM files, control tables, CSV, TOML and JSON inputs."""
+    for label, edit in (
+        ("truncated inside the last frequency block", _cut_in_last_excitation),
+        (
+            "truncated after 'Radii of gyration:'",
+            lambda ls: ls[: next(i for i, x in enumerate(ls) if "Radii of gyration:" in x) + 1],
+        ),
+        ("with 'Gravity:' a non-number", lambda ls: _replace_line(ls, "Gravity:", " Gravity: g")),
+        (
+            "with a Volumes line of one number",
+            lambda ls: _replace_line(ls, "Volumes", " Volumes (VOLX,VOLY,VOLZ):   725.833"),
+        ),
+        (
+            "with a NaN restoring coefficient",
+            lambda ls: _replace_line(ls, "C(3,3)", " C(3,3): NaN"),
+        ),
+    ):
+        add(f"WAMIT .out {label}", "malformed")(lambda tmp, edit=edit: Scenario(_wamit(tmp, edit)))
+
+    @add("capytaine NetCDF, well-formed (accepted)", "malformed")
+    def _(tmp):
+        return Scenario(_capytaine(tmp), expect=0, check=_ran)
+
+    for label, edit in (
+        ("without rho", lambda ds: ds.drop_vars("rho")),
+        (
+            "with added_mass on the wrong dimensions",
+            lambda ds: ds.assign(
+                added_mass=(("omega", "wave_direction", "influenced_dof"), ds.added_mass.values)
+            ),
+        ),
+        (
+            "with an excitation without wave_direction",
+            lambda ds: ds.assign(
+                excitation_force=(
+                    ("complex", "omega", "influenced_dof"),
+                    ds.excitation_force.values[:, :, 0, :],
+                )
+            ),
+        ),
+    ):
+        add(f"capytaine NetCDF {label}", "malformed")(
+            lambda tmp, edit=edit: Scenario(_capytaine(tmp, edit))
         )
 
 

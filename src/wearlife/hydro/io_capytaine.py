@@ -35,6 +35,37 @@ def _complex(ds: xr.Dataset, name: str) -> xr.DataArray:
     return np.conj(var)
 
 
+def _check_dims(field: str, name: str, var: xr.DataArray, dims: tuple[str, ...]) -> None:
+    """Refuse a variable that is not laid out on exactly ``dims`` (``complex`` aside)."""
+    given = tuple(d for d in var.dims if d != "complex")
+    if set(given) != set(dims) or len(given) != len(dims):
+        raise InputError(
+            field,
+            "",
+            f"{name} is on the dimensions ({', '.join(given)}); a capytaine dataset has it on "
+            f"({', '.join(dims)})",
+        )
+
+
+def _scalar(field: str, raw: xr.Dataset, name: str, default: float | None = None) -> float:
+    """A scalar of the file (variable, coordinate or attribute), a finite number."""
+    if name in raw.variables:
+        value = raw[name].values
+    elif name in raw.attrs:
+        value = raw.attrs[name]
+    elif default is not None:
+        return default
+    else:
+        raise InputError(field, "", f"has no {name} (neither a variable nor an attribute)")
+    try:
+        number = float(np.asarray(value, dtype=float).reshape(()))
+    except (TypeError, ValueError):
+        raise InputError(field, "", f"{name} is not one number") from None
+    if not (np.isfinite(number) or (default is not None and number == default)):
+        raise InputError(field, "", f"{name} = {number} is not a finite number")
+    return number
+
+
 def _open(path: Path) -> xr.Dataset:
     if not path.is_file():
         raise InputError("hydrodynamics", str(path), "file not found")
@@ -67,6 +98,17 @@ def read_capytaine(path: str | Path) -> xr.Dataset:
         exc = _complex(raw, "Froude_Krylov_force") + _complex(raw, "diffraction_force")
     else:
         raise InputError(field, "", "has no excitation_force (nor Froude_Krylov + diffraction)")
+    matrix = ("radiating_dof", "influenced_dof")
+    order = ("omega", *matrix)
+    _check_dims(field, "added_mass", raw["added_mass"], order)
+    _check_dims(field, "radiation_damping", raw["radiation_damping"], order)
+    _check_dims(field, "hydrostatic_stiffness", raw["hydrostatic_stiffness"], matrix)
+    if "inertia_matrix" in raw:
+        _check_dims(field, "inertia_matrix", raw["inertia_matrix"], matrix)
+    _check_dims(field, "the excitation force", exc, ("omega", "wave_direction", "influenced_dof"))
+    rho = _scalar(field, raw, "rho")
+    g = _scalar(field, raw, "g")
+    depth = _scalar(field, raw, "water_depth", np.inf)
     dofs = [str(d) for d in raw["radiating_dof"].values]
     if not all("__" in d for d in dofs):  # single-body files name DOFs by mode only
         body = str(raw.coords.get("body_name", xr.DataArray("body")).values)
@@ -79,14 +121,12 @@ def read_capytaine(path: str | Path) -> xr.Dataset:
         dofs = [renamed[d] for d in dofs]
     raw = raw.sel(influenced_dof=dofs)
     exc = exc.sel(influenced_dof=dofs)
-    order = ("omega", "radiating_dof", "influenced_dof")
     amass = raw["added_mass"].transpose(*order)
     damp = raw["radiation_damping"].transpose(*order)
     w = raw["omega"].values
     finite = np.isfinite(w) & (w > 0)
     inf_block = amass.values[np.isinf(w)][0] if np.any(np.isinf(w)) else None
     zero_block = amass.values[w == 0][0] if np.any(w == 0) else None
-    matrix = ("radiating_dof", "influenced_dof")
     stiffness = raw["hydrostatic_stiffness"].transpose(*matrix).values
     if "inertia_matrix" in raw:
         inertia = raw["inertia_matrix"].transpose(*matrix).values
@@ -101,9 +141,6 @@ def read_capytaine(path: str | Path) -> xr.Dataset:
                 break
         else:
             mass[body] = 0.0
-    rho = float(raw["rho"].values) if "rho" in raw else float(raw.attrs["rho"])
-    g = float(raw["g"].values) if "g" in raw else float(raw.attrs["g"])
-    depth = float(raw["water_depth"].values) if "water_depth" in raw else np.inf
     version = raw.attrs.get("capytaine_version", "")
     return build_dataset(
         omega=w[finite],

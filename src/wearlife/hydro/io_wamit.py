@@ -48,7 +48,10 @@ _GDF_ONE = re.compile(r"Input from Geometric Data File:\s+(\S+?)\.gdf", re.IGNOR
 
 
 def _float(text: str) -> float:
-    return float(text.replace("D", "E").replace("d", "e"))
+    value = float(text.replace("D", "E").replace("d", "e"))
+    if not math.isfinite(value):
+        raise ValueError(text)
+    return value
 
 
 def _rotations(i: int, j: int | None = None) -> int:
@@ -59,8 +62,9 @@ def _rotations(i: int, j: int | None = None) -> int:
 class _Parse:
     """Line-by-line state of the ``.out`` parser."""
 
-    def __init__(self, lines: list[str]) -> None:
+    def __init__(self, lines: list[str], field: str) -> None:
         self.lines = lines
+        self.field = field
         self.gravity: float | None = None
         self.length = 1.0
         self.depth = math.inf
@@ -77,84 +81,120 @@ class _Parse:
         self.a_zero: dict = {}
         self.a_inf: dict = {}
 
+    def malformed(self, n: int) -> InputError:
+        """The error of line ``n`` (0-based) that lacks a number or holds a non-number."""
+        text = self.lines[n].strip() if n < len(self.lines) else "(end of file)"
+        return InputError(
+            self.field,
+            text,
+            f"line {n + 1} is malformed or truncated (a number is missing or not a number)",
+        )
+
     def header(self) -> None:
         for n, line in enumerate(self.lines):
-            if m := _GDF_MANY.search(line):
-                self.names.setdefault(int(m.group(1)), m.group(2))
-            elif m := _GDF_ONE.search(line):
-                self.single_name = Path(m.group(1)).name
-            if line.strip().startswith("Gravity:"):
-                parts = line.split()
-                self.gravity = _float(parts[1])
-                if "Length scale:" in line:
-                    self.length = _float(line.split("Length scale:")[1].split()[0])
-            elif line.strip().startswith("Water depth:"):
-                value = line.split(":", 1)[1].split()[0]
-                self.depth = math.inf if value.lower().startswith("infinite") else _float(value)
-            elif "Volumes (VOLX,VOLY,VOLZ):" in line:
-                self.volumes.append(_float(line.split(":")[1].split()[2]))
-                self.restoring.append({})
-            elif line.strip().startswith("C(") and self.restoring:
-                head, values = line.split(":", 1)
-                keys = re.findall(r"C\((\d),(\d)\)", head)
-                for (i, j), v in zip(keys, values.split(), strict=False):
-                    self.restoring[-1][(int(i), int(j))] = _float(v)
-            elif "Radii of gyration:" in line:
-                rows = [line.split(":", 1)[1], self.lines[n + 1], self.lines[n + 2]]
-                self.gyration.append([_float(r.split()[k]) for k, r in enumerate(rows)])
+            try:
+                self._header_line(n, line)
+            except (IndexError, ValueError):
+                raise self.malformed(n) from None
+
+    def _header_line(self, n: int, line: str) -> None:
+        if m := _GDF_MANY.search(line):
+            self.names.setdefault(int(m.group(1)), m.group(2))
+        elif m := _GDF_ONE.search(line):
+            self.single_name = Path(m.group(1)).name
+        if line.strip().startswith("Gravity:"):
+            parts = line.split()
+            self.gravity = _float(parts[1])
+            if "Length scale:" in line:
+                self.length = _float(line.split("Length scale:")[1].split()[0])
+        elif line.strip().startswith("Water depth:"):
+            value = line.split(":", 1)[1].split()[0]
+            self.depth = math.inf if value.lower().startswith("infinite") else _float(value)
+        elif "Volumes (VOLX,VOLY,VOLZ):" in line:
+            self.volumes.append(_float(line.split(":")[1].split()[2]))
+            self.restoring.append({})
+        elif line.strip().startswith("C(") and self.restoring:
+            head, values = line.split(":", 1)
+            keys = re.findall(r"C\((\d),(\d)\)", head)
+            for (i, j), v in zip(keys, values.split(), strict=False):
+                self.restoring[-1][(int(i), int(j))] = _float(v)
+        elif "Radii of gyration:" in line:
+            if n + 2 >= len(self.lines):
+                raise self.malformed(len(self.lines))
+            rows = [line.split(":", 1)[1], self.lines[n + 1], self.lines[n + 2]]
+            self.gyration.append([_float(r.split()[k]) for k, r in enumerate(rows)])
 
     def blocks(self) -> None:
         current = None  # dict of the frequency block being read
         section = None
         heading = None
-        for line in self.lines:
-            text = line.strip()
-            if text.startswith("*****"):
-                current, section = None, None
-                continue
-            if text.startswith("Wave period = infinite"):
-                current = {"kind": "zero"}
-                continue
-            if text.startswith("Wave period = zero"):
-                current = {"kind": "inf"}
-                continue
-            if m := _PERIOD.search(line):
-                self.periods.append(_float(m.group(1)))
-                for store in (self.a, self.b, self.diffraction, self.haskind):
-                    store.append({})
-                current = {"kind": "period"}
-                continue
-            if current is None:
-                continue
-            if "ADDED-MASS" in text:
-                section = "radiation"
-                continue
-            if "DIFFRACTION EXCITING" in text:
-                section = "diffraction"
-                continue
-            if "HASKIND EXCITING" in text:
-                section = "haskind"
-                continue
-            if text.isupper() and _SECTION.search(text):  # any other section (RAOs, drift)
-                section = None
-                continue
-            if m := _HEADING.search(line):
-                heading = _float(m.group(1))
-                continue
-            if section == "radiation" and (m := _ROW.match(line)):
-                i, j = int(m.group(1)), int(m.group(2))
-                if current["kind"] == "zero":
-                    self.a_zero[(i, j)] = _float(m.group(3))
-                elif current["kind"] == "inf":
-                    self.a_inf[(i, j)] = _float(m.group(3))
-                else:
-                    self.a[-1][(i, j)] = _float(m.group(3))
-                    self.b[-1][(i, j)] = _float(m.group(4) or "0")
-            elif section in ("diffraction", "haskind") and (m := _FORCE_ROW.match(line)):
-                store = self.diffraction if section == "diffraction" else self.haskind
-                i = int(m.group(1))
-                value = _float(m.group(2)) * np.exp(1j * math.radians(_float(m.group(3))))
-                store[-1][(heading, i)] = value
+        for n, line in enumerate(self.lines):
+            try:
+                current, section, heading = self._block_line(line, current, section, heading)
+            except (IndexError, ValueError):
+                raise self.malformed(n) from None
+
+    def _block_line(
+        self, line: str, current: dict | None, section: str | None, heading: float | None
+    ) -> tuple[dict | None, str | None, float | None]:
+        """Read one line of the frequency blocks; the parser state after it."""
+        text = line.strip()
+        if text.startswith("*****"):
+            return None, None, heading
+        if text.startswith("Wave period = infinite"):
+            return {"kind": "zero"}, section, heading
+        if text.startswith("Wave period = zero"):
+            return {"kind": "inf"}, section, heading
+        if m := _PERIOD.search(line):
+            self.periods.append(_float(m.group(1)))
+            for store in (self.a, self.b, self.diffraction, self.haskind):
+                store.append({})
+            return {"kind": "period"}, section, heading
+        if current is None:
+            return current, section, heading
+        if "ADDED-MASS" in text:
+            return current, "radiation", heading
+        if "DIFFRACTION EXCITING" in text:
+            return current, "diffraction", heading
+        if "HASKIND EXCITING" in text:
+            return current, "haskind", heading
+        if text.isupper() and _SECTION.search(text):  # any other section (RAOs, drift)
+            return current, None, heading
+        if m := _HEADING.search(line):
+            return current, section, _float(m.group(1))
+        if section == "radiation" and (m := _ROW.match(line)):
+            i, j = int(m.group(1)), int(m.group(2))
+            if current["kind"] == "zero":
+                self.a_zero[(i, j)] = _float(m.group(3))
+            elif current["kind"] == "inf":
+                self.a_inf[(i, j)] = _float(m.group(3))
+            else:
+                self.a[-1][(i, j)] = _float(m.group(3))
+                self.b[-1][(i, j)] = _float(m.group(4) or "0")
+        elif section in ("diffraction", "haskind") and (m := _FORCE_ROW.match(line)):
+            store = self.diffraction if section == "diffraction" else self.haskind
+            i = int(m.group(1))
+            value = _float(m.group(2)) * np.exp(1j * math.radians(_float(m.group(3))))
+            store[-1][(heading, i)] = value
+        return current, section, heading
+
+    def check_complete(self, forces: list[dict]) -> None:
+        """Refuse a file whose frequency blocks do not all hold the same entries.
+
+        WAMIT prints the same radiation and exciting-force entries at every period; a block
+        with fewer is a file cut short (or edited), whose missing values would read as 0.
+        """
+        for name, store in (("added-mass/damping", self.a), ("exciting-force", forces)):
+            reference = set(store[0])
+            for k, block in enumerate(store):
+                if set(block) != reference:
+                    raise InputError(
+                        self.field,
+                        "",
+                        f"is truncated or incomplete: the block of period {self.periods[k]:g} s "
+                        f"holds {len(block)} {name} entries, the first block "
+                        f"{len(reference)}",
+                    )
 
 
 def _matrix(entries: dict, n: int, scale) -> np.ndarray:
@@ -186,7 +226,7 @@ def read_wamit(path: str | Path, *, rho: float = RHO_SEAWATER) -> xr.Dataset:
     except OSError as exc:
         raise InputError("hydrodynamics", str(path), f"cannot be read ({exc.strerror})") from None
     field = path.name
-    p = _Parse(lines)
+    p = _Parse(lines, field)
     p.header()
     p.blocks()
     if p.gravity is None or not p.periods:
@@ -215,6 +255,7 @@ def read_wamit(path: str | Path, *, rho: float = RHO_SEAWATER) -> xr.Dataset:
     forces = p.diffraction if any(p.diffraction) else p.haskind
     if not any(forces):
         raise InputError(field, "", "has no DIFFRACTION or HASKIND exciting forces")
+    p.check_complete(forces)
     headings = sorted({h for block in forces for (h, _) in block})
     exc = np.zeros((omega.size, len(headings), n), dtype=complex)
     for k, block in enumerate(forces):
