@@ -48,10 +48,7 @@ _GDF_ONE = re.compile(r"Input from Geometric Data File:\s+(\S+?)\.gdf", re.IGNOR
 
 
 def _float(text: str) -> float:
-    value = float(text.replace("D", "E").replace("d", "e"))
-    if not math.isfinite(value):
-        raise ValueError(text)
-    return value
+    return float(text.replace("D", "E").replace("d", "e"))
 
 
 def _rotations(i: int, j: int | None = None) -> int:
