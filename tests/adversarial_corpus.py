@@ -500,6 +500,7 @@ def _scenarios() -> list[Case]:
 
     _round_three(add)
     _malformed_inputs(add)
+    _malformed_tables(add)
     return cases
 
 
@@ -705,6 +706,84 @@ def _malformed_inputs(add) -> None:
         add(f"capytaine NetCDF {label}", "malformed")(
             lambda tmp, edit=edit: Scenario(_capytaine(tmp, edit))
         )
+
+
+def _control_table(tmp: Path, name: str, text: str | None) -> list[str]:
+    """``run`` of the bundled wec case with a ``[control.table]`` file ``name`` (``text``)."""
+    if text is None:
+        (tmp / name).mkdir()
+    else:
+        (tmp / name).write_text(text)
+    case = wec_case(tmp)
+    case.write_text(case.read_text() + f'\n[control.table]\nfile = "{name}"\n')
+    return _run(case, tmp / "out")
+
+
+def _calibrate(history: Path) -> list[str]:
+    return [
+        "calibrate",
+        str(history),
+        "--mean-wear-power-w",
+        "30",
+        "--mean-piston-speed",
+        "8",
+    ]
+
+
+def _malformed_tables(add) -> None:
+    """Issue 28's malformed control tables, CSV cells, deep TOML and binary CSV files."""
+    for label, name, text in (
+        (
+            "a setting given as a TOML table",
+            "t.toml",
+            "hs = [1, 2]\ntp = [5, 10]\ngenerator_damping = {a = 1}\n",
+        ),
+        (
+            "an axis given as a TOML table",
+            "t.toml",
+            "hs = {a = 1}\ntp = [5, 10]\ngenerator_damping = [[1, 1], [1, 1]]\n",
+        ),
+        ("nested 50 000 deep", "t.toml", "hs = " + "[" * 50000 + "]" * 50000 + "\n"),
+        ("that is a folder", "t.toml", None),
+        (
+            "with a cell over the CSV field limit",
+            "t.csv",
+            "hs,tp,generator_damping\n" + "1" * 200_000 + ",5,1\n",
+        ),
+    ):
+        add(f"control table {label}", "malformed")(
+            lambda tmp, name=name, text=text: Scenario(_control_table(tmp, name, text))
+        )
+
+    @add("case file nested 50 000 deep", "malformed")
+    def _(tmp):
+        case = tmp / "case.toml"
+        case.write_text("x = " + "[" * 50000 + "]" * 50000 + "\n")
+        return Scenario(_run(case, tmp / "out"))
+
+    @add("record CSV header cell over the CSV field limit", "malformed")
+    def _(tmp):
+        return Scenario(_run(record_case(tmp, csv_text="x" * 200_000 + "\n1\n"), tmp / "out"))
+
+    @add("scatter CSV cell over the CSV field limit", "malformed")
+    def _(tmp):
+        case = buoy_case(tmp)
+        (tmp / "scatter.csv").write_text(
+            "Hs,period,period_kind,probability\n" + "1" * 200_000 + ",8.0,Tz,1.0\n"
+        )
+        return Scenario(_sweep(case, tmp))
+
+    @add("scatter path is a folder", "malformed")
+    def _(tmp):
+        case = buoy_case(tmp)
+        (tmp / "scatter.csv").unlink()
+        (tmp / "scatter.csv").mkdir()
+        return Scenario(_sweep(case, tmp))
+
+    @add("binary calibration history", "malformed")
+    def _(tmp):
+        (tmp / "h.csv").write_bytes(bytes(range(256)) * 8)
+        return Scenario(_calibrate(tmp / "h.csv"))
 
 
 @contextmanager

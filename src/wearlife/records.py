@@ -141,7 +141,7 @@ def _read_csv(path: Path, wanted: list[str]) -> tuple[dict[str, np.ndarray], dic
             table = np.genfromtxt(
                 path, delimiter=",", skip_header=1, dtype=float, encoding="utf-8-sig", ndmin=2
             )
-    except (ValueError, OSError, UnicodeDecodeError) as exc:
+    except (ValueError, OSError, UnicodeDecodeError, csv.Error) as exc:
         raise InputError("record.path", str(path), f"is not a readable CSV ({exc})") from None
     if not header or not any(c.strip() for c in header):
         raise InputError("record.path", str(path), "is empty: needs a header row of column names")

@@ -81,6 +81,8 @@ def load_case(path: str | Path) -> LoadedCase:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise InputError("CASE", str(path), f"is not valid TOML ({exc})") from None
+    except RecursionError:
+        raise InputError("CASE", str(path), "is nested too deeply to be a case file") from None
     return parse_case(data, path)
 
 

@@ -22,9 +22,23 @@ import numpy as np
 from wearlife.errors import InputError
 
 
+def _numbers(values) -> np.ndarray | None:
+    """``values`` as a float array, or None when they are not numbers (a table, a string)."""
+    try:
+        return np.asarray(values, dtype=float)
+    except (TypeError, ValueError):
+        return None
+
+
 def _axis(name: str, values) -> np.ndarray:
-    a = np.asarray(values, dtype=float)
-    if a.ndim != 1 or a.size < 2 or not np.all(np.isfinite(a)) or np.any(np.diff(a) <= 0):
+    a = _numbers(values)
+    if (
+        a is None
+        or a.ndim != 1
+        or a.size < 2
+        or not np.all(np.isfinite(a))
+        or np.any(np.diff(a) <= 0)
+    ):
         raise InputError(name, values, "must be at least 2 finite, strictly increasing values")
     return a
 
@@ -52,11 +66,11 @@ class SettingsTable:
         tp = _axis("control.table.tp", self.tp)
         checked = {}
         for name, values in self.settings.items():
-            v = np.asarray(values, dtype=float)
-            if v.shape != (hs.size, tp.size) or not np.all(np.isfinite(v)):
+            v = _numbers(values)
+            if v is None or v.shape != (hs.size, tp.size) or not np.all(np.isfinite(v)):
                 raise InputError(
                     f"control.table.{name}",
-                    v.shape,
+                    values if v is None else v.shape,
                     f"must be finite with shape (len(hs), len(tp)) = ({hs.size}, {tp.size})",
                 )
             checked[name] = v
@@ -96,6 +110,8 @@ def read_settings_table(path: str | Path, *, where: str = "table") -> SettingsTa
     ``where`` names the input in errors.
     """
     path = Path(path)
+    if path.is_dir():
+        raise InputError(where, str(path), "is a folder, not a file")
     if not path.is_file():
         raise InputError(where, str(path), "file not found")
     try:
@@ -114,6 +130,8 @@ def _from_toml(text: str, path: Path, where: str) -> SettingsTable:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise InputError(where, str(path), f"is not valid TOML ({exc})") from None
+    except RecursionError:
+        raise InputError(where, str(path), "is nested too deeply to be a control table") from None
     if "hs" not in data or "tp" not in data:
         raise InputError(where, str(path), "needs keys hs [m] and tp [s]")
     settings = {k: v for k, v in data.items() if k not in ("hs", "tp")}
@@ -124,7 +142,10 @@ def _from_toml(text: str, path: Path, where: str) -> SettingsTable:
 
 
 def _from_csv(text: str, path: Path, where: str) -> SettingsTable:
-    rows = [r for r in csv.reader(text.splitlines()) if r and any(c.strip() for c in r)]
+    try:
+        rows = [r for r in csv.reader(text.splitlines()) if r and any(c.strip() for c in r)]
+    except csv.Error as exc:
+        raise InputError(where, str(path), f"is not a readable CSV file ({exc})") from None
     header = [c.strip() for c in rows[0]] if rows else []
     if header[:2] != ["hs", "tp"] or len(header) < 3:
         raise InputError(where, str(path), "header must be hs,tp,<setting>,...")

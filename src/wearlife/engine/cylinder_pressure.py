@@ -245,7 +245,7 @@ def read_pressure_trace(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
     try:
         with path.open(newline="", encoding="utf-8") as fh:
             rows = list(csv.reader(fh))
-    except OSError as exc:
+    except (OSError, UnicodeDecodeError, csv.Error) as exc:
         raise InputError(
             "pressure_trace", str(path), f"cannot be read ({exc.__class__.__name__})"
         ) from None

@@ -209,6 +209,8 @@ def read_scatter(path: str | Path, *, period_kind: str | None = None) -> Scatter
         Period kind of a 2-D table whose first cell does not name it (``Hs/Tz``).
     """
     path = Path(path)
+    if path.is_dir():
+        raise InputError("scatter", str(path), "is a folder, not a file")
     if not path.is_file():
         raise InputError("scatter", str(path), "file not found")
     try:
@@ -216,7 +218,7 @@ def read_scatter(path: str | Path, *, period_kind: str | None = None) -> Scatter
             rows = [
                 [c.strip() for c in row] for row in csv.reader(fh) if any(c.strip() for c in row)
             ]
-    except (OSError, UnicodeDecodeError) as exc:
+    except (OSError, UnicodeDecodeError, csv.Error) as exc:
         raise InputError("scatter", str(path), f"cannot be read ({exc})") from None
     if len(rows) < 2:
         raise InputError("scatter", str(path), "needs a header row and at least one data row")
@@ -394,7 +396,7 @@ def load_joint_model(path: str | Path | None = None) -> JointModel:
         )
     except FileNotFoundError:
         raise InputError("joint_model", str(source), "file not found") from None
-    except (KeyError, TypeError, ValueError, tomllib.TOMLDecodeError) as exc:
+    except (KeyError, TypeError, ValueError, RecursionError, OSError, UnicodeDecodeError) as exc:
         raise InputError(
             "joint_model", str(source), f"is not a valid joint model ({exc})"
         ) from None

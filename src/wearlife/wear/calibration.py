@@ -374,6 +374,10 @@ def read_wear_rate_history(
             rows = [r for r in csv.reader(fh) if r and not r[0].lstrip().startswith("#")]
     except FileNotFoundError:
         raise InputError(field, str(p), "file not found") from None
+    except (OSError, UnicodeDecodeError, csv.Error) as exc:
+        raise InputError(
+            field, str(p), f"is not a readable CSV text file ({exc.__class__.__name__})"
+        ) from None
     header = [h.strip() for h in rows[0]] if rows else []
     if header[:2] != ["hours", "wear_rate_m_per_h"]:
         raise InputError(field, str(p), "CSV header must be 'hours,wear_rate_m_per_h'")
