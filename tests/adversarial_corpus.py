@@ -501,6 +501,7 @@ def _scenarios() -> list[Case]:
     _round_three(add)
     _malformed_inputs(add)
     _malformed_tables(add)
+    _implausible_states(add)
     return cases
 
 
@@ -784,6 +785,32 @@ def _malformed_tables(add) -> None:
     def _(tmp):
         (tmp / "h.csv").write_bytes(bytes(range(256)) * 8)
         return Scenario(_calibrate(tmp / "h.csv"))
+
+
+def _regular_wave(tmp: Path, height: float, period: float) -> Path:
+    """The wec_linear example in a regular wave of ``height`` [m] and ``period`` [s]."""
+    case = wec_linear_case(tmp)
+    sea = f'[sea_state]\nkind = "regular"\nheight = {height}\nperiod = {period}\n'
+    case.write_text(case.read_text().replace("[sea_state]\n", sea, 1))
+    return case
+
+
+def _implausible_states(add) -> None:
+    """Issue 28's sea states from a scatter diagram or a regular wave beyond a case's ranges."""
+    for label, row in (("Hs = 5000 m", "5000.0,8.0"), ("a period of 1e4 s", "1.5,1e4")):
+
+        def build(tmp, row=row):
+            case = buoy_case(tmp)
+            (tmp / "scatter.csv").write_text(
+                f"Hs,period,period_kind,probability\n{row},Tz,0.5\n2.5,9.0,Tz,0.5\n"
+            )
+            return Scenario(_sweep(case, tmp))
+
+        add(f"scatter state with {label}", "absurd")(build)
+
+    @add("regular wave H = 1000 m, T = 8 s (steepness 10)", "absurd")
+    def _(tmp):
+        return Scenario(_run(_regular_wave(tmp, 1000.0, 8.0), tmp / "out"))
 
 
 @contextmanager

@@ -174,3 +174,28 @@ def test_cost_estimate_scales_with_steps_and_workers(tmp_path, monkeypatch):
     with pytest.raises(InputError, match="GiB"):
         guards.check_cost("wec_linear", cfg, runs=8, concurrent=4)
     guards.check_cost("wec_linear", cfg, runs=8, concurrent=4, force=True)
+
+
+def test_regular_wave_steepness_limit_is_michells_one_seventh():
+    """H/L <= 1/7 with the deep-water L = g T^2 / (2 pi): accepted at the limit, not above."""
+    from wearlife.config.guards import check_steepness
+    from wearlife.constants import G
+
+    period = 8.0
+    limit = G * period**2 / (2 * math.pi) / 7.0  # 14.27 m
+    assert check_steepness("h", limit * (1 - 1e-12), period) == pytest.approx(limit)
+    with pytest.raises(InputError, match=r"H/L = 0\.144"):
+        check_steepness("h", limit * 1.01, period)
+    # a wave twice as long in period is four times as long: the limit scales with T^2
+    check_steepness("h", 3.9 * limit, 2 * period)
+    with pytest.raises(InputError):
+        check_steepness("h", 4.1 * limit, 2 * period)
+
+
+def test_scatter_states_obey_the_case_file_ranges():
+    from wearlife.config.guards import check_sea_states
+
+    check_sea_states([0.0, 30.0], [0.5, 40.0], "s.csv")  # the ends of the ranges; a calm bin
+    for hs, period in ((30.01, 8.0), (1.0, 0.49), (1.0, 40.1), (math.nan, 8.0), (-1.0, 8.0)):
+        with pytest.raises(InputError, match=r"scatter s\.csv state 1"):
+            check_sea_states([1.0, hs], [8.0, period], "s.csv")

@@ -17,7 +17,13 @@ whole case shows, before any work:
   1.2 % of the amplitude); ten samples per period locate the turning points of the motion
   within 1/20 of a period. A step longer than the wave period gives numbers with no meaning
   (issue 18: life 59 619 h instead of 3718 h at dt = 20 s);
-* **integers are integers**: ``n_harmonics = 1e7`` is refused, not read as 10 000 000.
+* **integers are integers**: ``n_harmonics = 1e7`` is refused, not read as 10 000 000;
+* **breaking limit** of a regular wave: its steepness H / L, with the deep-water wavelength
+  L = g T^2 / (2 pi), must not exceed Michell's limit 1/7 (0.142; J. H. Michell, "The highest
+  waves in water", Phil. Mag. 1893) — a steeper wave breaks and linear wave theory, on which
+  every excitation model here rests, does not describe it;
+* **sea states of a scatter diagram** (:func:`check_sea_states`) obey the same ranges of Hs
+  and period as a case file's sea state.
 
 :func:`estimate_cost` gives the memory and time a case needs from its size (time steps,
 output samples, harmonics); :func:`check_cost` refuses a case above
@@ -36,6 +42,7 @@ from typing import Any
 
 from pydantic import BaseModel, ValidationInfo
 
+from wearlife.constants import G
 from wearlife.errors import InputError
 
 TINY = 1e-100
@@ -47,6 +54,8 @@ TIME_LIMIT_S = 86400.0
 #: Steps per shortest wave period of an integrator step, and of an output sample.
 STEPS_PER_PERIOD = 20
 SAMPLES_PER_PERIOD = 10
+#: Michell's breaking limit of the steepness H / L of a regular wave in deep water.
+BREAKING_STEEPNESS = 1.0 / 7.0
 
 #: (field name, low, high, unit): plausible ranges, wherever the field appears in a case.
 RANGES: tuple[tuple[str, float, float, str], ...] = (
@@ -96,6 +105,9 @@ def check_case(kind: str, config: BaseModel) -> None:
     """
     for path, value in _numbers(config):
         check_plausible(path, value)
+    sea = getattr(config, "sea_state", None)
+    if getattr(sea, "kind", None) == "regular" and sea.height is not None and sea.period:
+        check_steepness("sea_state.height", sea.height, sea.period)
     for path, value, limit in _time_steps(kind, config):
         if value > limit:
             raise InputError(
@@ -122,6 +134,43 @@ def check_plausible(path: str, value: float) -> float:
         if name == field and not low <= value <= high:
             raise InputError(path, value, f"must lie in [{low:g}, {high:g}] {unit}")
     return value
+
+
+def check_steepness(path: str, height: float, period: float) -> float:
+    """Refuse a regular wave steeper than the breaking limit: H / L <= 1/7, L = g T^2 / (2 pi).
+
+    Deep-water wavelength (the longest for the period, so the test is the most lenient one);
+    Michell, "The highest waves in water", Phil. Mag. 1893.
+    """
+    wavelength = G * period**2 / (2.0 * math.pi)
+    if height / wavelength > BREAKING_STEEPNESS:
+        raise InputError(
+            path,
+            height,
+            f"gives the steepness H/L = {height / wavelength:.3g} at T = {period:g} s "
+            f"(L = {wavelength:.4g} m); a wave breaks above H/L = 1/7, so H must be "
+            f"<= {BREAKING_STEEPNESS * wavelength:.4g} m",
+        )
+    return height
+
+
+def check_sea_states(hs: Any, period: Any, source: str) -> None:
+    """Refuse a scatter diagram state outside the ranges of a case file's Hs and period.
+
+    ``source`` names the diagram in the error. Hs may be 0 (a calm bin); otherwise Hs and the
+    period obey :data:`RANGES` (Hs <= 30 m, 0.5 s <= period <= 40 s).
+    """
+    limits = {field: (low, high, unit) for field, low, high, unit in RANGES}
+    for i, (h, t) in enumerate(zip(hs, period, strict=True)):
+        h, t = float(h), float(t)
+        for name, value, low in (("Hs", h, 0.0), ("period", t, limits["period"][0])):
+            high, unit = limits[name][1], limits[name][2]
+            if not low <= value <= high:  # NaN fails too
+                raise InputError(
+                    f"scatter {source} state {i} {name}",
+                    value,
+                    f"must lie in [{low:g}, {high:g}] {unit}, as in a case file",
+                )
 
 
 def _per_period(path: str) -> int:

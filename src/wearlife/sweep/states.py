@@ -27,6 +27,7 @@ from typing import Any
 import numpy as np
 from pydantic import BaseModel
 
+from wearlife.config.guards import check_sea_states
 from wearlife.config.inputs import input_digests
 from wearlife.config.long_term import LongTermSection
 from wearlife.errors import InputError
@@ -273,9 +274,11 @@ def diagram_for_case(
 
     States below ``long_term.min_probability`` are dropped and the rest renormalised.
     """
-    return _diagram_source(long_term, resolve, scatter).without_rare_states(
+    diagram = _diagram_source(long_term, resolve, scatter).without_rare_states(
         long_term.min_probability
     )
+    check_sea_states(diagram.hs, diagram.period, diagram.source)
+    return diagram
 
 
 def _diagram_source(
