@@ -27,11 +27,13 @@ import xarray as xr
 from matplotlib.figure import Figure
 
 from wearlife.cases import run_case
-from wearlife.config import LoadedCase, load_case
+from wearlife.config import LoadedCase, case_inputs, load_case
 from wearlife.config.guards import check_cost
+from wearlife.errors import InputError
 from wearlife.outdir import claim_output
 from wearlife.residuals import check_residuals
 from wearlife.results import CaseResult
+from wearlife.sweep.engine import check_scheduler_address
 
 __all__ = [
     "ReliabilityResult",
@@ -45,7 +47,27 @@ __all__ = [
 
 
 def _loaded(case: str | Path | LoadedCase) -> LoadedCase:
-    return case if isinstance(case, LoadedCase) else load_case(case)
+    if isinstance(case, LoadedCase):
+        return case
+    _check_type("CASE", case, (str, Path), "must be a case file (str or pathlib.Path) or a case")
+    return load_case(case)
+
+
+def _check_type(name: str, value: Any, types: tuple[type, ...], allowed: str) -> None:
+    """Refuse an argument of the wrong type as the CLI refuses its option (InputError)."""
+    wrong = not isinstance(value, types) or (isinstance(value, bool) and bool not in types)
+    if wrong:
+        raise InputError(name, value, allowed)
+
+
+def _check_folder(name: str, value: Any) -> Path:
+    _check_type(name, value, (str, Path), "must be a folder path (str or pathlib.Path)")
+    return Path(value)
+
+
+def _check_flags(**flags: Any) -> None:
+    for name, value in flags.items():
+        _check_type(f"--{name.replace('_', '-')}", value, (bool,), "must be True or False")
 
 
 @dataclass(frozen=True)
@@ -88,8 +110,13 @@ class Result:
         A non-empty folder is refused (:class:`wearlife.errors.InputError`) unless
         ``overwrite``.
         """
+        _check_flags(overwrite=overwrite)
         with claim_output(
-            folder, command="run", kind=self.case.kind, overwrite=overwrite
+            _check_folder("--output", folder),
+            command="run",
+            kind=self.case.kind,
+            overwrite=overwrite,
+            inputs=case_inputs(self.case),
         ) as claimed:
             claimed.replace_contents()
             return claimed.write(self.raw)
@@ -109,6 +136,7 @@ def run(case: str | Path | LoadedCase, *, force: bool = False) -> Result:
     force : bool, default False
         Run a case above the cost limits anyway.
     """
+    _check_flags(force=force)
     loaded = _loaded(case)
     check_cost(loaded.kind, loaded.config, force=force)
     raw = run_case(loaded)
@@ -176,16 +204,32 @@ def sweep(
     """Run the case's per-sea-state model over its scatter diagram (``wearlife sweep``).
 
     Writes the sweep folder (``states/``, ``states.nc``, plots, ``summary.json``) exactly as
-    the command does and returns it.
-    """
-    from wearlife.cli.sweep import sweep as sweep_command
+    the command does and returns it. A case from :func:`load_case` (or :func:`parse_case`)
+    runs as it is in memory, edits included; the file it came from is not read again.
 
-    path = _loaded(case).path
+    Raises
+    ------
+    InputError
+        An argument of the wrong type or value, with the message of the command's option.
+    """
+    from wearlife.cli.sweep import execute_sweep
+
+    _check_type("--workers", workers, (int,), "must be an integer >= 1")
+    if workers < 1:
+        raise InputError("--workers", workers, "must be >= 1")
+    if scheduler is not None:
+        _check_type("--scheduler", scheduler, (str,), "must be an address (str)")
+        check_scheduler_address(scheduler)
+    if scatter is not None:
+        scatter = Path(_check_folder("--scatter", scatter))
+    _check_flags(resume=resume, overwrite=overwrite)
+    output = _check_folder("--output", folder)
+    loaded = _loaded(case)
     with _quiet():
-        sweep_command(
-            case_file=path,
-            output=Path(folder),
-            scatter=None if scatter is None else Path(scatter),
+        execute_sweep(
+            loaded,
+            output,
+            scatter=scatter,
             workers=workers,
             scheduler=scheduler,
             resume=resume,
@@ -195,7 +239,7 @@ def sweep(
             worker_timeout=60.0,
             force=False,
         )
-    return SweepResult(folder=Path(folder))
+    return SweepResult(folder=output)
 
 
 def reliability(
@@ -209,14 +253,15 @@ def reliability(
 
     Writes ``reliability.nc``, ``reliability_curve.png`` and ``summary.json`` into ``folder``.
     """
-    from wearlife.cli.sweep import reliability as reliability_command
+    from wearlife.cli.sweep import execute_reliability
 
-    source = sweep_folder.folder if isinstance(sweep_folder, SweepResult) else Path(sweep_folder)
+    if isinstance(sweep_folder, SweepResult):
+        source = sweep_folder.folder
+    else:
+        source = _check_folder("--from", sweep_folder)
+    _check_flags(overwrite=overwrite)
+    output = _check_folder("--output", folder)
+    loaded = _loaded(case)
     with _quiet():
-        reliability_command(
-            case_file=_loaded(case).path,
-            sweep_dir=source,
-            output=Path(folder),
-            overwrite=overwrite,
-        )
-    return ReliabilityResult(folder=Path(folder))
+        execute_reliability(loaded, source, output, overwrite)
+    return ReliabilityResult(folder=output)

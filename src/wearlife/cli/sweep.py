@@ -185,14 +185,43 @@ def sweep(
     force: bool = options.FORCE,
 ) -> None:
     """Run the case's state model in every sea state; write long-term life and plots."""
-    start = time.perf_counter()
     check_positive("--connect-timeout", connect_timeout, "s")
     check_positive("--worker-timeout", worker_timeout, "s")
     if workers < 1:
         raise InputError("--workers", workers, "must be >= 1")
     if scheduler is not None:
         check_scheduler_address(scheduler)
-    loaded = load_case(case_file)
+    execute_sweep(
+        load_case(case_file),
+        output,
+        scatter=scatter,
+        workers=workers,
+        scheduler=scheduler,
+        resume=resume,
+        overwrite=overwrite,
+        progress=progress,
+        connect_timeout=connect_timeout,
+        worker_timeout=worker_timeout,
+        force=force,
+    )
+
+
+def execute_sweep(
+    loaded: LoadedCase,
+    output: Path,
+    *,
+    scatter: Path | None,
+    workers: int,
+    scheduler: str | None,
+    resume: bool,
+    overwrite: bool,
+    progress: bool,
+    connect_timeout: float,
+    worker_timeout: float,
+    force: bool,
+) -> None:
+    """The body of ``wearlife sweep`` for a validated case (the command's options checked)."""
+    start = time.perf_counter()
     cfg = loaded.config
     model = state_model_for(loaded.kind)
     sea_kind = getattr(getattr(cfg, "sea_state", None), "kind", "irregular")
@@ -349,7 +378,11 @@ def reliability(
     overwrite: bool = typer.Option(False, "--overwrite", help="Replace a non-empty folder."),
 ) -> None:
     """Probabilistic life from a finished sweep: MC and FORM P(T < t), R(t), life at target R."""
-    loaded = load_case(case_file)
+    execute_reliability(load_case(case_file), sweep_dir, output, overwrite)
+
+
+def execute_reliability(loaded: LoadedCase, sweep_dir: Path, output: Path, overwrite: bool) -> None:
+    """The body of ``wearlife reliability`` for a validated case."""
     cfg = loaded.config
     spec = getattr(cfg, "reliability", None)
     if spec is None:
