@@ -808,6 +808,16 @@ def _implausible_states(add) -> None:
 
         add(f"scatter state with {label}", "absurd")(build)
 
+    for n_omega in ("200", "201", "1000"):
+        add(f"undamped linear_buoy, spectral, n_omega = {n_omega}", "absurd")(
+            lambda tmp, n=n_omega: Scenario(
+                _run(
+                    buoy_case(tmp, radiation_damping="0.0", pto_damping="0.0", n_omega=n),
+                    tmp / "out",
+                )
+            )
+        )
+
     @add("regular wave H = 1000 m, T = 8 s (steepness 10)", "absurd")
     def _(tmp):
         return Scenario(_run(_regular_wave(tmp, 1000.0, 8.0), tmp / "out"))

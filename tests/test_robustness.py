@@ -199,3 +199,39 @@ def test_scatter_states_obey_the_case_file_ranges():
     for hs, period in ((30.01, 8.0), (1.0, 0.49), (1.0, 40.1), (math.nan, 8.0), (-1.0, 8.0)):
         with pytest.raises(InputError, match=r"scatter s\.csv state 1"):
             check_sea_states([1.0, hs], [8.0, period], "s.csv")
+
+
+def _buoy(tmp_path, damping: float, n_omega: int):
+    from linear_buoy_cases import buoy_case as constant_buoy
+
+    buoy = {
+        "mass": 2.7e5,
+        "added_mass": 1.35e5,
+        "radiation_damping": 0.0,
+        "pto_damping": damping,
+        "stiffness": 7.897e5,  # omega_n = 1.40 rad/s, inside the grid [0.25, 2.25] rad/s
+    }
+    return constant_buoy(tmp_path, buoy=buoy, spectrum={"n_omega": n_omega})
+
+
+def test_lightly_damped_resonance_resolved_by_two_grid_steps_is_grid_independent(tmp_path):
+    """At two grid steps per half-power width (B / (M + m_a)) the spectral sum has converged."""
+    from wearlife.cases import linear_buoy
+    from wearlife.config.guards import GRID_STEPS_PER_RESONANCE
+    from wearlife.waves.scatter import SeaState
+
+    inertia, step = 4.05e5, 2.0 / 199  # n_omega = 200 on [0.25, 2.25] rad/s
+    at_limit = GRID_STEPS_PER_RESONANCE * step * inertia
+    state = SeaState(hs=1.5, period=9.0, period_kind="Tz")
+
+    def speed(n: int) -> float:
+        cfg = _buoy(tmp_path, 1.05 * at_limit, n).config
+        return linear_buoy.state_model(state, 0, cfg).mean_sliding_speed
+
+    converged = speed(4000)
+    for n in (200, 201, 207, 400):
+        assert speed(n) == pytest.approx(converged, rel=5e-3)
+    with pytest.raises(InputError, match=r"^spectrum\.n_omega = 200: .*n_omega >= 2\d\d"):
+        _buoy(tmp_path, 0.95 * at_limit, 200)
+    with pytest.raises(InputError, match=r"^buoy\.pto_damping = 0\.0: .*undamped"):
+        _buoy(tmp_path, 0.0, 1000)

@@ -22,6 +22,12 @@ whole case shows, before any work:
   L = g T^2 / (2 pi), must not exceed Michell's limit 1/7 (0.142; J. H. Michell, "The highest
   waves in water", Phil. Mag. 1893) — a steeper wave breaks and linear wave theory, on which
   every excitation model here rests, does not describe it;
+* **resonance of a linear buoy** with constant coefficients (:func:`check_resonance`): the
+  half-power width of the heave resonance, Delta omega = (B + B_pto) / (M + m_a), must span
+  at least :data:`GRID_STEPS_PER_RESONANCE` steps of the frequency grid when the natural
+  frequency omega_n = sqrt(C / (M + m_a)) lies on it (a spectral sum of a narrower peak
+  depends on where the grid points fall: 8 % at one step per width, 0.3 % at two); without
+  damping the response at resonance is unbounded and the life is not defined;
 * **sea states of a scatter diagram** (:func:`check_sea_states`) obey the same ranges of Hs
   and period as a case file's sea state.
 
@@ -54,6 +60,8 @@ TIME_LIMIT_S = 86400.0
 #: Steps per shortest wave period of an integrator step, and of an output sample.
 STEPS_PER_PERIOD = 20
 SAMPLES_PER_PERIOD = 10
+#: Grid steps per half-power width of a linear buoy's resonance (see :func:`check_resonance`).
+GRID_STEPS_PER_RESONANCE = 2
 #: Michell's breaking limit of the steepness H / L of a regular wave in deep water.
 BREAKING_STEEPNESS = 1.0 / 7.0
 
@@ -105,6 +113,8 @@ def check_case(kind: str, config: BaseModel) -> None:
     """
     for path, value in _numbers(config):
         check_plausible(path, value)
+    if kind == "linear_buoy":
+        check_resonance(config)
     sea = getattr(config, "sea_state", None)
     if getattr(sea, "kind", None) == "regular" and sea.height is not None and sea.period:
         check_steepness("sea_state.height", sea.height, sea.period)
@@ -152,6 +162,51 @@ def check_steepness(path: str, height: float, period: float) -> float:
             f"<= {BREAKING_STEEPNESS * wavelength:.4g} m",
         )
     return height
+
+
+def check_resonance(config: Any) -> None:
+    """Refuse an undamped, or an unresolved, heave resonance of a ``linear_buoy`` case.
+
+    With constant coefficients the heave response is that of a linear oscillator,
+    H(omega) = 1 / (C - (M + m_a) omega^2 + i (B + B_pto) omega), whose resonance at
+    omega_n = sqrt(C / (M + m_a)) has the half-power width Delta omega = (B + B_pto) / (M + m_a).
+    When omega_n lies in the range of the frequency grid: without damping the response
+    variance, an integral of |H|^2 S over omega, diverges at omega_n; with a width narrower
+    than :data:`GRID_STEPS_PER_RESONANCE` steps of the frequency grid, its sum on the grid
+    depends on the grid. (The shipped hemisphere table, ``radius``,
+    has its own frequency-dependent radiation damping and is not checked.)
+    """
+    buoy, spectrum = config.buoy, config.spectrum
+    if buoy.radius is not None:
+        return
+    damping = buoy.radiation_damping + buoy.pto_damping
+    inertia = buoy.mass + buoy.added_mass
+    omega_n = math.sqrt(buoy.stiffness / inertia)
+    if not spectrum.omega_min <= omega_n <= spectrum.omega_max:
+        return  # a resonance off the sea's frequency grid (a stiff buoy that follows the surface)
+    if damping == 0.0:
+        raise InputError(
+            "buoy.pto_damping",
+            buoy.pto_damping,
+            f"with buoy.radiation_damping = 0 the heave resonance at omega_n = {omega_n:.4g} "
+            "rad/s is undamped: its response is unbounded and the life is not defined; give "
+            "a damping > 0 [N s/m]",
+        )
+    step = (spectrum.omega_max - spectrum.omega_min) / (spectrum.n_omega - 1)
+    width = damping / inertia
+    if width < GRID_STEPS_PER_RESONANCE * step:
+        needed = (
+            math.ceil(GRID_STEPS_PER_RESONANCE * (spectrum.omega_max - spectrum.omega_min) / width)
+            + 1
+        )
+        raise InputError(
+            "spectrum.n_omega",
+            spectrum.n_omega,
+            f"the heave resonance at {omega_n:.4g} rad/s has the half-power width "
+            f"{width:.3g} rad/s (damping {damping:.3g} N s/m), narrower than "
+            f"{GRID_STEPS_PER_RESONANCE} grid steps of {step:.3g} rad/s: the result would "
+            f"depend on the grid; use n_omega >= {needed} or more damping",
+        )
 
 
 def check_sea_states(hs: Any, period: Any, source: str) -> None:
