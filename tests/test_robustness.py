@@ -235,3 +235,33 @@ def test_lightly_damped_resonance_resolved_by_two_grid_steps_is_grid_independent
         _buoy(tmp_path, 0.95 * at_limit, 200)
     with pytest.raises(InputError, match=r"^buoy\.pto_damping = 0\.0: .*undamped"):
         _buoy(tmp_path, 0.0, 1000)
+
+
+def test_cost_of_a_sweep_counts_the_long_term_duration_of_wec_bodies():
+    """A two-body sweep state simulates [long_term] duration: 3e7 s is refused before work."""
+    import tomllib
+    from pathlib import Path
+
+    from wearlife.config import parse_case
+    from wearlife.config.guards import check_cost, estimate_cost
+
+    example = Path(__file__).resolve().parents[1] / "examples" / "rm3_linear.toml"
+    data = tomllib.loads(example.read_text())
+    data["sea_state"] = {
+        "kind": "irregular",
+        "spectrum": "jonswap",
+        "Hs": 2.5,
+        "Tp": 8.0,
+        "n_harmonics": 50,
+        "omega_min": 0.22,
+        "omega_max": 2.22,
+        "duration": 400.0,
+    }
+    data["long_term"] = {"scatter": "scatter.csv", "duration": 3e7}
+    cfg = parse_case(data, example).config
+    run_alone = estimate_cost("wec_bodies", cfg)
+    per_state = estimate_cost("wec_bodies", cfg, swept=True)
+    assert per_state.seconds == pytest.approx(run_alone.seconds * 3e7 / 400.0, rel=0.05)
+    check_cost("wec_bodies", cfg)  # wearlife run simulates [sea_state] duration
+    with pytest.raises(InputError, match="case size"):
+        check_cost("wec_bodies", cfg, swept=True)

@@ -234,7 +234,7 @@ def execute_sweep(
     if getattr(cfg, "wear", None) is None:
         raise InputError("wear", None, "a sweep needs a [wear] table (the seal's wear and life)")
     diagram = diagram_for_case(cfg.long_term, loaded.resolve, scatter)
-    check_cost(loaded.kind, cfg, runs=diagram.size, concurrent=workers, force=force)
+    check_cost(loaded.kind, cfg, runs=diagram.size, concurrent=workers, force=force, swept=True)
     if workers > 1 or scheduler is not None:
         _require("dask.distributed", "--workers", workers, "sweep")
     with claim_output(

@@ -269,7 +269,9 @@ class Cost:
     basis: str
 
 
-def estimate_cost(kind: str, config: BaseModel, *, runs: int = 1) -> Cost | None:
+def estimate_cost(
+    kind: str, config: BaseModel, *, runs: int = 1, swept: bool = False
+) -> Cost | None:
     """Memory and time of a case from its size; None for kinds without a cost model.
 
     Parameters
@@ -280,12 +282,16 @@ def estimate_cost(kind: str, config: BaseModel, *, runs: int = 1) -> Cost | None
         The validated case.
     runs : int
         Sea states run one after another (a sweep); memory is that of one run.
+    swept : bool
+        The runs are a sweep's sea states: each simulates ``[long_term] duration`` where the
+        case sets one (``wec``, ``wec_bodies``).
     """
     if kind in {"wec", "wec_linear", "wec_bodies"}:
         sea = config.sea_state
         duration = sea.duration
-        if kind == "wec" and config.long_term.duration is not None and runs > 1:
-            duration = config.long_term.duration
+        per_state = getattr(getattr(config, "long_term", None), "duration", None)
+        if per_state is not None and (swept or runs > 1):
+            duration = per_state
         steps = duration / config.solver.dt
         samples = duration / config.solver.output_dt
         synth = duration / (getattr(config.solver, "excitation_dt", None) or config.solver.dt)
@@ -317,7 +323,13 @@ def machine_memory() -> float:
 
 
 def check_cost(
-    kind: str, config: BaseModel, *, runs: int = 1, concurrent: int = 1, force: bool = False
+    kind: str,
+    config: BaseModel,
+    *,
+    runs: int = 1,
+    concurrent: int = 1,
+    force: bool = False,
+    swept: bool = False,
 ) -> None:
     """Refuse a case whose estimated memory or time is beyond the machine (unless ``force``).
 
@@ -329,7 +341,7 @@ def check_cost(
     InputError
         With the estimate, the limit and the override flag.
     """
-    cost = estimate_cost(kind, config, runs=runs)
+    cost = estimate_cost(kind, config, runs=runs, swept=swept)
     if cost is None or force:
         return
     at_once = max(1, min(concurrent, runs))
