@@ -66,6 +66,9 @@ def test_table_and_coupling_switch(capsys):
         (["--between", "float", "spar", "--period", "-8"], "--period"),
         (["--between", "float", "spar", "--period", "1"], "omega"),
         (["--between", "float", "spar", "--period", "8", "--pto-damping", "-1"], "pto.damping"),
+        (["--between", "float", "spar", "--period", "8", "--height", "1e154"], "H/L = 1e+152"),
+        (["--between", "float", "spar", "--period", "8", "--height", "1e200"], "breaks"),
+        (["--between", "float", "spar", "--period", "8", "--height", "14.3"], "1/7"),
     ],
 )
 def test_bad_input_exits_2_with_one_line(extra, words, capsys):

@@ -12,6 +12,7 @@ from rich.table import Table
 from wearlife.cli.app import console
 from wearlife.cli.hydro import hydro_app
 from wearlife.config.bodies import FIXED
+from wearlife.config.guards import check_steepness
 from wearlife.errors import InputError, check_positive
 from wearlife.hydro.dataset import bodies, dof_name
 from wearlife.hydro.frequency_response import LinearPTO, frequency_response
@@ -57,6 +58,9 @@ def response(
             raise InputError("--between", end, f"must be one of {', '.join(names)} or '{FIXED}'")
     periods = np.array([check_positive("--period", t, "s") for t in period])
     amplitude = 1.0 if height is None else check_positive("--height", height, "m") / 2
+    if height is not None:  # linear wave theory ends where the wave breaks
+        for t in periods:
+            check_steepness("--height", height, float(t))
     fr = frequency_response(ds, 2 * np.pi / periods, ptos=[pto], coupling=not no_coupling)
     rows = []
     for k, t in enumerate(periods):
