@@ -18,8 +18,9 @@
   from somebody else cannot make ``overwrite`` remove anything outside it;
 * an output folder that is, or contains, one of the command's inputs is refused;
 * temporary files ``.*.tmp`` left by a killed write are removed;
-* when the command fails or is interrupted, what it wrote is removed, and so is the folder if it
-  created it; a sweep keeps its finished sea states for ``--resume``.
+* when the command fails or is interrupted (Ctrl-C, SIGTERM; also a signal that compiled code
+  swallowed, :func:`wearlife.interrupts.raise_pending`), what it wrote is removed, and so is
+  the folder if it created it; a sweep keeps its finished sea states for ``--resume``.
 """
 
 from __future__ import annotations
@@ -34,6 +35,7 @@ from contextlib import contextmanager
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
+from wearlife import interrupts
 from wearlife.errors import InputError
 from wearlife.results import CaseResult, write_results
 
@@ -268,6 +270,7 @@ def claim_output(
             previous=manifest if resume or overwrite else None,
         )
         yield claimed
+        interrupts.raise_pending()  # a signal that compiled code swallowed still fails the command
     except BaseException:
         _clean_after_failure(out, claimed, folders, created)
         _unlock(out, lock)

@@ -3,7 +3,8 @@
 :func:`main` is the one error boundary of the command line: every exception becomes one line on
 stderr and an exit status (:mod:`wearlife.cli.boundary`): 2 for what the user caused (bad input,
 a file that cannot be read or written, an unreachable scheduler, a missing optional extra, a
-case too large for the machine), 1 for an internal fault ("rerun with --debug"), 130 for Ctrl-C.
+case too large for the machine), 1 for an internal fault ("rerun with --debug"), 130 for Ctrl-C,
+143 for SIGTERM (:mod:`wearlife.interrupts`).
 ``--debug``, anywhere on the command line, shows the traceback instead.
 
 The command modules (numpy, xarray, matplotlib ...) are imported inside :func:`main`, so an
@@ -15,6 +16,7 @@ from __future__ import annotations
 import sys
 from typing import Any
 
+from wearlife import interrupts
 from wearlife.cli.boundary import DEBUG_FLAG, INTERRUPTED
 from wearlife.cli.boundary import report as report_error
 
@@ -25,15 +27,16 @@ def main(argv: list[str] | None = None) -> int:
     end = args.index("--") if "--" in args else len(args)
     debug = DEBUG_FLAG in args[:end]
     args = [a for a in args[:end] if a != DEBUG_FLAG] + args[end:]
-    try:
-        from wearlife.cli.app import state
+    with interrupts.handling():
+        try:
+            from wearlife.cli.app import state
 
-        state.debug = debug
-        return _invoke(args)
-    except BaseException as exc:  # the boundary: every exception ends here
-        if debug and not isinstance(exc, SystemExit):
-            raise
-        return report_error(exc)
+            state.debug = debug
+            return _invoke(args)
+        except BaseException as exc:  # the boundary: every exception ends here
+            if debug and not isinstance(exc, SystemExit):
+                raise
+            return report_error(exc)
 
 
 def _invoke(args: list[str]) -> int:

@@ -9,7 +9,8 @@ usage error of the command line (click)                 2       click's own mess
 unreachable, time-out)
 ``ImportError`` of an optional extra                    2       ``error: needs <module>: pip ...``
 ``MemoryError``                                         2       ``error: not enough memory ...``
-``KeyboardInterrupt`` (Ctrl-C)                          130     ``interrupted``
+``KeyboardInterrupt`` (Ctrl-C, SIGINT)                  130     ``interrupted``
+SIGTERM (:class:`~wearlife.interrupts.Terminated`)      143     ``terminated``
 anything else (a fault of wearlife)                     1       ``internal error: ... --debug``
 ======================================================  ======  ================================
 """
@@ -46,8 +47,12 @@ def classify(exc: BaseException) -> tuple[int, str]:
     import click
 
     from wearlife.errors import WearlifeError
+    from wearlife.interrupts import TERMINATED, Terminated
 
-    if isinstance(exc, KeyboardInterrupt | click.exceptions.Abort):
+    signalled = _interrupt_in_chain(exc)
+    if isinstance(signalled, Terminated):
+        return TERMINATED, "terminated"
+    if signalled is not None or isinstance(exc, click.exceptions.Abort):
         return INTERRUPTED, "interrupted"
     if isinstance(exc, SystemExit):
         code = exc.code
@@ -93,6 +98,26 @@ def _print(line: str) -> None:
             err_console.print(escape(line), highlight=False, soft_wrap=True)
     except BaseException:  # an interrupt while rich loads must still print
         print(line, file=sys.stderr)
+
+
+def _interrupt_in_chain(exc: BaseException) -> BaseException | None:
+    """The interrupt (Ctrl-C, SIGTERM) that ``exc`` is or was raised from, if any.
+
+    Compiled code that a signal interrupts reports it as a ``SystemError`` ("returned a
+    result with an exception set") whose context is the interrupt.
+    """
+    from wearlife.interrupts import Terminated
+
+    seen: set[int] = set()
+    current: BaseException | None = exc
+    while current is not None and id(current) not in seen:
+        if isinstance(current, KeyboardInterrupt | Terminated):
+            return current
+        if not isinstance(current, SystemError):
+            return None
+        seen.add(id(current))
+        current = current.__cause__ or current.__context__
+    return None
 
 
 def _missing_extra(exc: ImportError) -> str:
