@@ -2,7 +2,11 @@
 
 import json
 import math
+import signal
+import subprocess
+import sys
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -265,3 +269,31 @@ def test_cost_of_a_sweep_counts_the_long_term_duration_of_wec_bodies():
     check_cost("wec_bodies", cfg)  # wearlife run simulates [sea_state] duration
     with pytest.raises(InputError, match="case size"):
         check_cost("wec_bodies", cfg, swept=True)
+
+
+@pytest.mark.parametrize(
+    ("signum", "delay", "status", "line"),
+    [
+        (signal.SIGTERM, 3.0, 143, "terminated"),
+        (signal.SIGINT, 5.0, 130, "interrupted"),
+    ],
+)
+def test_a_real_signal_during_a_run_ends_it_and_removes_its_folder(
+    tmp_path, signum, delay, status, line
+):
+    """SIGTERM / SIGINT sent to a running ``wearlife run`` (the WEC case's compiled kernel)."""
+    out = tmp_path / "out"
+    case = Path(__file__).resolve().parents[1] / "src" / "wearlife" / "data" / "wec_sphere.toml"
+    code = "import sys; from wearlife.cli import main; sys.exit(main(sys.argv[1:]))"
+    proc = subprocess.Popen(
+        [sys.executable, "-c", code, "run", str(case), "-o", str(out)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    time.sleep(delay)
+    proc.send_signal(signum)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == status, err
+    assert "Traceback" not in err and err.strip().splitlines()[-1] == line
+    assert not out.exists()
