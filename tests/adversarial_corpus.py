@@ -354,6 +354,16 @@ def _scenarios() -> list[Case]:
     def _(tmp):
         return Scenario(_run(wec_case(tmp, dt="1e-7"), tmp / "out"))
 
+    @add("diesel crank_angle_step = 4 pi / 2e8", "cost")
+    def _(tmp):
+        step = repr(4 * math.pi / 2e8)
+        return Scenario(
+            _run(
+                _case_file(EXAMPLES / "diesel_12l.toml", tmp, {"crank_angle_step": step}),
+                tmp / "out",
+            )
+        )
+
     @add("wear_record fit_interval = 1e-6 s", "cost")
     def _(tmp):
         return Scenario(_run(record_case(tmp, {"fit_interval": "1e-6"}), tmp / "out"))

@@ -297,3 +297,25 @@ def test_a_real_signal_during_a_run_ends_it_and_removes_its_folder(
     assert proc.returncode == status, err
     assert "Traceback" not in err and err.strip().splitlines()[-1] == line
     assert not out.exists()
+
+
+def test_cost_estimate_of_the_diesel_case_scales_with_the_crank_angle_steps(monkeypatch):
+    from wearlife.config import guards
+
+    example = Path(__file__).resolve().parents[1] / "examples" / "diesel_12l.toml"
+    cfg = load_case(example).config
+    base = guards.estimate_cost("diesel", cfg)
+    assert base is not None and base.seconds < 600  # the bundled case runs in about a minute
+
+    def stepped(steps_per_cycle: int):
+        sim = cfg.simulation.model_copy(update={"crank_angle_step": 4 * math.pi / steps_per_cycle})
+        return cfg.model_copy(update={"simulation": sim})
+
+    finer = guards.estimate_cost("diesel", stepped(4 * 1440))
+    assert finer.seconds == pytest.approx(4 * base.seconds, rel=1e-6)
+    assert finer.memory_bytes == pytest.approx(4 * base.memory_bytes, rel=1e-6)
+    # the 4 pi / 2e6: refused on a 16 GiB machine (it ran out of memory), not with --force
+    monkeypatch.setattr(guards, "machine_memory", lambda: 16 * 2.0**30)
+    with pytest.raises(InputError, match="GiB"):
+        guards.check_cost("diesel", stepped(2_000_000))
+    guards.check_cost("diesel", stepped(2_000_000), force=True)

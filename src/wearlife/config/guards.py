@@ -88,6 +88,15 @@ SECONDS_PER_HARMONIC_SAMPLE = 5.0e-9
 #: sample of a linear run (about 12 columns).
 BYTES_PER_WEC_SAMPLE = 40 * 8 * 3
 BYTES_PER_LINEAR_SAMPLE = 12 * 8 * 3
+#: Cost of the ``diesel`` kind per crank-angle step: [s] per step of one cycle solution (one
+#: speed; the wear feedback solves each speed again at feedback_crown_steps + 1 worn depths)
+#: and [bytes] per step per speed kept for the output. Timing ``wearlife run
+#: examples/diesel_12l.toml`` at 1440, 5760 and 23040 steps per cycle on a shared 2-core
+#: machine gave 7-10 ms of wall time per step for its 4 speeds x 18 cycle solutions
+#: (1.0e-4-1.4e-4 s each) and 1.2-1.9 kB per step per speed of peak memory; the constants are
+#: about twice that.
+SECONDS_PER_DIESEL_STEP = 3.0e-4
+BYTES_PER_DIESEL_STEP = 4.0e3
 
 
 def strict_integer(model: type[BaseModel], value: Any, info: ValidationInfo) -> Any:
@@ -303,6 +312,14 @@ def estimate_cost(
             f"{steps:.3g} steps, {samples:.3g} output samples, {sea.n_harmonics} harmonics "
             f"x {synth:.3g} excitation samples"
         )
+    elif kind == "diesel":
+        steps = 4.0 * math.pi / config.simulation.crank_angle_step
+        speeds = len(config.engine.speeds_rpm)
+        wear = config.wear
+        solutions = speeds * (1 + (wear.feedback_crown_steps + 1 if wear.feedback else 0))
+        memory = steps * speeds * BYTES_PER_DIESEL_STEP
+        seconds = steps * solutions * SECONDS_PER_DIESEL_STEP
+        basis = f"{steps:.3g} crank-angle steps per cycle x {solutions} cycle solutions"
     elif kind == "linear_buoy" and config.spectrum.method == "realisation":
         spec = config.spectrum
         samples = spec.duration / spec.time_step
