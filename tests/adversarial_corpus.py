@@ -692,6 +692,11 @@ def _malformed_inputs(add) -> None:
     ):
         add(f"WAMIT .out {label}", "malformed")(lambda tmp, edit=edit: Scenario(_wamit(tmp, edit)))
 
+    @add("BEM file path that is a folder", "malformed")
+    def _(tmp):
+        (tmp / "bem.nc").mkdir()
+        return Scenario(["hydro", "import", str(tmp / "bem.nc"), "-o", str(tmp / "out")])
+
     @add("capytaine NetCDF, well-formed (accepted)", "malformed")
     def _(tmp):
         return Scenario(_capytaine(tmp), expect=0, check=_ran)

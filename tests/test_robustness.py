@@ -319,3 +319,23 @@ def test_cost_estimate_of_the_diesel_case_scales_with_the_crank_angle_steps(monk
     with pytest.raises(InputError, match="GiB"):
         guards.check_cost("diesel", stepped(2_000_000))
     guards.check_cost("diesel", stepped(2_000_000), force=True)
+
+
+def test_a_closed_stdout_fails_the_run_with_one_line_and_keeps_nothing(tmp_path):
+    """``wearlife run ... | head -c 0``: the summary cannot be printed, so nothing is kept."""
+    case = record_case(tmp_path)
+    before = snapshot(tmp_path)
+    code = "import sys; from wearlife.cli import main; sys.exit(main(sys.argv[1:]))"
+    proc = subprocess.Popen(
+        [sys.executable, "-c", code, "run", str(case), "-o", str(tmp_path / "out")],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    proc.stdout.close()  # the reader is gone before the command prints
+    err = proc.stderr.read()
+    assert proc.wait(timeout=120) == 2
+    assert err.strip().splitlines() == [
+        "error: stdout = 'closed': its reader closed it (broken pipe); nothing was kept"
+    ]
+    assert snapshot(tmp_path) == before

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import os
+import sys
 from dataclasses import dataclass
 
 import typer
@@ -9,6 +11,7 @@ from rich.console import Console
 
 from wearlife import __version__
 from wearlife.cli import diagnostics
+from wearlife.errors import InputError
 
 
 @dataclass
@@ -18,9 +21,28 @@ class State:
     debug: bool = False
 
 
+class _Console(Console):
+    """A rich console whose closed output is an :class:`~wearlife.errors.InputError`.
+
+    rich's own default (and click's, for an ``EPIPE``) is a silent exit 1; the error fails the
+    command like any other, so it removes its output and says why in one line on stderr. The
+    closed stream is pointed at /dev/null first, so that the exit's flush does not fail again.
+    """
+
+    def on_broken_pipe(self) -> None:
+        self.quiet = True
+        stream = sys.stderr if self.stderr else sys.stdout
+        try:
+            os.dup2(os.open(os.devnull, os.O_WRONLY), stream.fileno())
+        except (OSError, ValueError, AttributeError):  # not a real file (captured output)
+            pass
+        name = "stderr" if self.stderr else "stdout"
+        raise InputError(name, "closed", "its reader closed it (broken pipe); nothing was kept")
+
+
 state = State()
-console = Console()
-err_console = Console(stderr=True)
+console = _Console()
+err_console = _Console(stderr=True)
 
 app = typer.Typer(
     name="wearlife",

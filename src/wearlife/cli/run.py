@@ -45,9 +45,9 @@ def execute_parsed(loaded: LoadedCase, output: Path, overwrite: bool, force: boo
         check_residuals(loaded.kind, result.summary)
         folder.replace_contents()
         written = folder.write(result)
-    outdir = folder.path
-    print_summary(console, err_console, loaded, result)
-    console.print(f"[green]wrote {len(written)} files to {outdir}[/green]")
+        # inside the claim: a summary that cannot be printed (stdout closed) fails the command
+        print_summary(console, err_console, loaded, result)
+        console.print(f"[green]wrote {len(written)} files to {folder.path}[/green]")
 
 
 @app.command()

@@ -39,6 +39,8 @@ def load_hydrodynamics(
         the solved problem) within 1e-6 relative.
     """
     path = Path(path)
+    if path.is_dir():
+        raise InputError("hydrodynamics", str(path), "is a folder, not a file")
     suffix = path.suffix.lower()
     if suffix not in READERS:
         allowed = ", ".join(f"{k} ({v})" for k, v in READERS.items())
