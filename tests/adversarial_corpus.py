@@ -1,6 +1,8 @@
 """The adversarial corpus of issue 18: bad values, absurd sizes, file-system faults, broken
-schedulers, concurrent writers, injected faults (shared by tests/test_adversarial.py and
-scripts/adversarial.py).
+schedulers, concurrent writers, injected faults; and of issue 28: manifests that point out of
+their folder, outputs that are inputs, malformed BEM files, control tables, CSV, TOML and
+summaries, implausible scatter and regular-wave states, undamped resonance, the Diesel cost
+(shared by tests/test_adversarial.py and scripts/adversarial.py).
 
 Each :class:`Case` builds its files in a fresh folder and names the command line, the exit
 status it must end with (2 for what the user caused, 1 for an injected internal fault, 130 for
