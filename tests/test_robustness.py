@@ -339,3 +339,27 @@ def test_a_closed_stdout_fails_the_run_with_one_line_and_keeps_nothing(tmp_path)
         "error: stdout = 'closed': its reader closed it (broken pipe); nothing was kept"
     ]
     assert snapshot(tmp_path) == before
+
+
+def test_a_file_size_limit_is_one_line_and_exit_2_never_a_crash(tmp_path):
+    """``ulimit -f 100`` while the run writes its NetCDF: refused before HDF5 writes."""
+    import resource
+
+    case = record_case(tmp_path)
+    before = snapshot(tmp_path)
+    code = "import sys; from wearlife.cli import main; sys.exit(main(sys.argv[1:]))"
+
+    def limit_file_size() -> None:
+        resource.setrlimit(resource.RLIMIT_FSIZE, (100 * 1024, resource.RLIM_INFINITY))
+
+    proc = subprocess.run(
+        [sys.executable, "-c", code, "run", str(case), "-o", str(tmp_path / "out")],
+        capture_output=True,
+        text=True,
+        preexec_fn=limit_file_size,
+        timeout=120,
+    )
+    assert proc.returncode == 2, proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and "file too large" in lines[0] and "ulimit -f" in lines[0]
+    assert snapshot(tmp_path) == before

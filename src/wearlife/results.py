@@ -10,10 +10,13 @@ Variable attributes come from one registry, :data:`VARIABLE_ATTRIBUTES`, applied
 
 from __future__ import annotations
 
+import errno
 import json
 import logging
 import math
 import os
+import resource
+import shutil
 import tempfile
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -246,8 +249,34 @@ def write_json(path: Path, data: Mapping[str, Any]) -> None:
 
 
 def write_netcdf(path: Path, ds: xr.Dataset) -> None:
-    """Write ``ds`` to NetCDF-4 (h5netcdf engine), atomically."""
+    """Write ``ds`` to NetCDF-4 (h5netcdf engine), atomically.
+
+    A file that would not fit (its uncompressed size against the free space of the folder and
+    the process's file-size limit, ``ulimit -f``) is an ``OSError`` before HDF5 starts writing:
+    HDF5 does not recover from a write that fails half-way (it can crash the process).
+    """
+    _check_room(path, ds.nbytes + NETCDF_OVERHEAD)
     _atomic_write(path, lambda tmp: ds.to_netcdf(tmp, engine="h5netcdf"))
+
+
+#: Bytes of a NetCDF-4 file beyond its variables' data (HDF5 headers and metadata), about.
+NETCDF_OVERHEAD = 64 << 10
+
+
+def _check_room(path: Path, size: float) -> None:
+    """Raise ``OSError`` (ENOSPC, EFBIG) when ``size`` bytes cannot be written at ``path``."""
+    free = shutil.disk_usage(path.parent).free
+    if size > free:
+        reason = f"no space left: needs {size / 1e6:.3g} MB, {free / 1e6:.3g} MB free"
+        raise OSError(errno.ENOSPC, reason, str(path))
+    limit = resource.getrlimit(resource.RLIMIT_FSIZE)[0]
+    if limit != resource.RLIM_INFINITY and size > limit:
+        raise OSError(
+            errno.EFBIG,
+            f"file too large: needs {size / 1e6:.3g} MB, the file-size limit (ulimit -f) is "
+            f"{limit / 1e6:.3g} MB",
+            str(path),
+        )
 
 
 def write_figure(path: Path, make: Callable[[], Figure]) -> None:
