@@ -1,6 +1,8 @@
 """The adversarial corpus of issue 18: bad values, absurd sizes, file-system faults, broken
-schedulers, concurrent writers, injected faults (shared by tests/test_adversarial.py and
-scripts/adversarial.py).
+schedulers, concurrent writers, injected faults; and of issue 28: manifests that point out of
+their folder, outputs that are inputs, malformed BEM files, control tables, CSV, TOML and
+summaries, implausible scatter and regular-wave states, undamped resonance, the Diesel cost
+(shared by tests/test_adversarial.py and scripts/adversarial.py).
 
 Each :class:`Case` builds its files in a fresh folder and names the command line, the exit
 status it must end with (2 for what the user caused, 1 for an injected internal fault, 130 for
@@ -354,6 +356,16 @@ def _scenarios() -> list[Case]:
     def _(tmp):
         return Scenario(_run(wec_case(tmp, dt="1e-7"), tmp / "out"))
 
+    @add("diesel crank_angle_step = 4 pi / 2e8", "cost")
+    def _(tmp):
+        step = repr(4 * math.pi / 2e8)
+        return Scenario(
+            _run(
+                _case_file(EXAMPLES / "diesel_12l.toml", tmp, {"crank_angle_step": step}),
+                tmp / "out",
+            )
+        )
+
     @add("wear_record fit_interval = 1e-6 s", "cost")
     def _(tmp):
         return Scenario(_run(record_case(tmp, {"fit_interval": "1e-6"}), tmp / "out"))
@@ -498,7 +510,334 @@ def _scenarios() -> list[Case]:
             ]
         )
 
+    _round_three(add)
+    _malformed_inputs(add)
+    _malformed_tables(add)
+    _implausible_states(add)
     return cases
+
+
+def _manifest_folder(tmp: Path, output: dict) -> Path:
+    """A results folder received from somebody else: its summary.json lists ``output``."""
+    out = tmp / "out"
+    out.mkdir()
+    (out / "summary.json").write_text(json.dumps({"wearlife_version": "0", "output": output}))
+    (tmp / "victim.txt").write_text("not wearlife's")
+    return out
+
+
+def _report_folder(tmp: Path, summary: object | bytes) -> list[str]:
+    out = tmp / "res"
+    out.mkdir()
+    data = summary if isinstance(summary, bytes) else json.dumps(summary).encode()
+    (out / "summary.json").write_bytes(data)
+    return ["report", str(out), "-o", str(tmp / "page.html")]
+
+
+def _swept(tmp: Path) -> Path:
+    """A finished two-state sweep of the linear_buoy case in ``tmp/out``."""
+    from wearlife.cli import main
+
+    case = buoy_case(tmp)
+    assert main(_sweep(case, tmp)) == 0
+    return case
+
+
+def _round_three(add) -> None:
+    """Issue 28's cases: --overwrite and its manifest, outputs that are inputs, the report."""
+
+    for label, output in (
+        ("a '../victim.txt' entry", {"files": ["summary.json", "../victim.txt"]}),
+        ("an absolute entry", {"files": ["{tmp}/victim.txt"]}),
+        ("folders = ['..']", {"files": ["summary.json"], "folders": [".."]}),
+        ("a non-string entry", {"files": [["summary.json"]]}),
+        ("files that is a string", {"files": "summary.json"}),
+        ("an entry of another name", {"files": ["victim.txt"]}),
+    ):
+
+        def build(tmp, output=output):
+            text = json.dumps(output).replace("{tmp}", str(tmp))
+            out = _manifest_folder(tmp, json.loads(text))
+            return Scenario(_run(record_case(tmp), out, "--overwrite"))
+
+        add(f"--overwrite with a manifest holding {label}", "folders")(build)
+
+    @add("--overwrite with states linked out of the folder", "folders")
+    def _(tmp):
+        out = _manifest_folder(tmp, {"files": ["summary.json"], "folders": []})
+        (tmp / "elsewhere").mkdir()
+        (tmp / "elsewhere" / "mine.json").write_text("{}")
+        (out / "states").symlink_to(tmp / "elsewhere")
+        case = buoy_case(tmp)
+        return Scenario(
+            _sweep(case, tmp, "--overwrite"),
+            expect=0,
+            check=lambda stdout: _ran(stdout) and (tmp / "elsewhere" / "mine.json").is_file(),
+        )
+
+    @add("run -o the case's own folder --overwrite", "folders")
+    def _(tmp):
+        return Scenario(_run(record_case(tmp), tmp, "--overwrite"))
+
+    @add("reliability --from DIR -o DIR --overwrite", "folders")
+    def _(tmp):
+        case = _swept(tmp)
+        out = str(tmp / "out")
+        return Scenario(["reliability", str(case), "--from", out, "-o", out, "--overwrite"])
+
+    @add("report DIR -o DIR/summary.json --overwrite", "report")
+    def _(tmp):
+        case = record_case(tmp)
+        from wearlife.cli import main
+
+        assert main(_run(case, tmp / "out")) == 0
+        out = tmp / "out"
+        return Scenario(["report", str(out), "-o", str(out / "summary.json"), "--overwrite"])
+
+    @add("report -o an existing folder", "report")
+    def _(tmp):
+        argv = _report_folder(tmp, {"case": {"kind": "wear_record"}})
+        (tmp / "page.html").mkdir()
+        return Scenario(argv)
+
+    @add("report -o into a missing folder", "report")
+    def _(tmp):
+        argv = _report_folder(tmp, {"case": {"kind": "wear_record"}})
+        return Scenario([*argv[:-1], str(tmp / "missing" / "page.html")])
+
+    for label, summary in (
+        ("a JSON list", [1, 2]),
+        ("not UTF-8", b'{"case": "\xff\xfe"}'),
+        ("a string life", {"long_term": {"life": {"hours": "long"}}, "sweep": {}}),
+        (
+            "an energy table lacking keys",
+            {"case": {"kind": "wec"}, "energy": {"generator_mean_power": 1.0}},
+        ),
+        ("case a string", {"case": "wec"}),
+    ):
+        add(f"report on a summary.json that is {label}", "report")(
+            lambda tmp, summary=summary: Scenario(_report_folder(tmp, summary))
+        )
+
+
+def _wamit(tmp: Path, edit: Callable[[list[str]], list[str]]) -> list[str]:
+    """``hydro import`` of the shipped WAMIT RM3 file with its lines edited."""
+    lines = (DATA / "rm3_wamit.out").read_text().splitlines()
+    (tmp / "rm3.out").write_text("\n".join(edit(lines)) + "\n")
+    return ["hydro", "import", str(tmp / "rm3.out"), "--body", "float", "-o", str(tmp / "out")]
+
+
+def _replace_line(lines: list[str], start: str, new: str) -> list[str]:
+    k = next(i for i, line in enumerate(lines) if line.strip().startswith(start))
+    return [*lines[:k], new, *lines[k + 1 :]]
+
+
+def _cut_in_last_excitation(lines: list[str]) -> list[str]:
+    """The file cut two rows into the exciting forces of its last period."""
+    last = max(i for i, line in enumerate(lines) if "DIFFRACTION EXCITING" in line)
+    row = next(i for i in range(last, len(lines)) if lines[i].strip()[:1].isdigit())
+    return lines[: row + 2]
+
+
+def _capytaine(tmp: Path, edit: Callable | None = None) -> list[str]:
+    """``hydro import`` of a small capytaine-layout heave dataset (``edit`` applied)."""
+    import numpy as np
+    import xarray as xr
+
+    w = np.linspace(0.2, 3.0, 15)
+    dof = ["Heave"]
+    a = (1e5 + 2e4 / (1 + w**2))[:, None, None]
+    b = (5e4 * w**2 * np.exp(-(w**2)))[:, None, None]
+    f = np.stack([1e5 * np.exp(-w / 2), 1e4 * w])[:, :, None, None]  # (complex, omega, dir, dof)
+    ds = xr.Dataset(
+        {
+            "added_mass": (("omega", "radiating_dof", "influenced_dof"), a),
+            "radiation_damping": (("omega", "radiating_dof", "influenced_dof"), b),
+            "hydrostatic_stiffness": (("influenced_dof", "radiating_dof"), [[7.9e5]]),
+            "inertia_matrix": (("influenced_dof", "radiating_dof"), [[2.7e5]]),
+            "excitation_force": (("complex", "omega", "wave_direction", "influenced_dof"), f),
+        },
+        coords={
+            "omega": w,
+            "radiating_dof": dof,
+            "influenced_dof": dof,
+            "wave_direction": [0.0],
+            "complex": ["re", "im"],
+            "rho": 1025.0,
+            "g": 9.81,
+            "water_depth": np.inf,
+        },
+    )
+    if edit is not None:
+        ds = edit(ds)
+    ds.to_netcdf(tmp / "bem.nc", engine="h5netcdf")
+    return ["hydro", "import", str(tmp / "bem.nc"), "-o", str(tmp / "out"), "--order", "2"]
+
+
+def _malformed_inputs(add) -> None:
+    """Issue 28's malformed BEM files, control tables, CSV, TOML and JSON inputs."""
+    for label, edit in (
+        ("truncated inside the last frequency block", _cut_in_last_excitation),
+        (
+            "truncated after 'Radii of gyration:'",
+            lambda ls: ls[: next(i for i, x in enumerate(ls) if "Radii of gyration:" in x) + 1],
+        ),
+        ("with 'Gravity:' a non-number", lambda ls: _replace_line(ls, "Gravity:", " Gravity: g")),
+        (
+            "with a Volumes line of one number",
+            lambda ls: _replace_line(ls, "Volumes", " Volumes (VOLX,VOLY,VOLZ):   725.833"),
+        ),
+        (
+            "with a NaN restoring coefficient",
+            lambda ls: _replace_line(ls, "C(3,3)", " C(3,3): NaN"),
+        ),
+    ):
+        add(f"WAMIT .out {label}", "malformed")(lambda tmp, edit=edit: Scenario(_wamit(tmp, edit)))
+
+    @add("BEM file path that is a folder", "malformed")
+    def _(tmp):
+        (tmp / "bem.nc").mkdir()
+        return Scenario(["hydro", "import", str(tmp / "bem.nc"), "-o", str(tmp / "out")])
+
+    @add("capytaine NetCDF, well-formed (accepted)", "malformed")
+    def _(tmp):
+        return Scenario(_capytaine(tmp), expect=0, check=_ran)
+
+    for label, edit in (
+        ("without rho", lambda ds: ds.drop_vars("rho")),
+        (
+            "with added_mass on the wrong dimensions",
+            lambda ds: ds.assign(
+                added_mass=(("omega", "wave_direction", "influenced_dof"), ds.added_mass.values)
+            ),
+        ),
+        (
+            "with an excitation without wave_direction",
+            lambda ds: ds.assign(
+                excitation_force=(
+                    ("complex", "omega", "influenced_dof"),
+                    ds.excitation_force.values[:, :, 0, :],
+                )
+            ),
+        ),
+    ):
+        add(f"capytaine NetCDF {label}", "malformed")(
+            lambda tmp, edit=edit: Scenario(_capytaine(tmp, edit))
+        )
+
+
+def _control_table(tmp: Path, name: str, text: str | None) -> list[str]:
+    """``run`` of the bundled wec case with a ``[control.table]`` file ``name`` (``text``)."""
+    if text is None:
+        (tmp / name).mkdir()
+    else:
+        (tmp / name).write_text(text)
+    case = wec_case(tmp)
+    case.write_text(case.read_text() + f'\n[control.table]\nfile = "{name}"\n')
+    return _run(case, tmp / "out")
+
+
+def _calibrate(history: Path) -> list[str]:
+    return [
+        "calibrate",
+        str(history),
+        "--mean-wear-power-w",
+        "30",
+        "--mean-piston-speed",
+        "8",
+    ]
+
+
+def _malformed_tables(add) -> None:
+    """Issue 28's malformed control tables, CSV cells, deep TOML and binary CSV files."""
+    for label, name, text in (
+        (
+            "a setting given as a TOML table",
+            "t.toml",
+            "hs = [1, 2]\ntp = [5, 10]\ngenerator_damping = {a = 1}\n",
+        ),
+        (
+            "an axis given as a TOML table",
+            "t.toml",
+            "hs = {a = 1}\ntp = [5, 10]\ngenerator_damping = [[1, 1], [1, 1]]\n",
+        ),
+        ("nested 50 000 deep", "t.toml", "hs = " + "[" * 50000 + "]" * 50000 + "\n"),
+        ("that is a folder", "t.toml", None),
+        (
+            "with a cell over the CSV field limit",
+            "t.csv",
+            "hs,tp,generator_damping\n" + "1" * 200_000 + ",5,1\n",
+        ),
+    ):
+        add(f"control table {label}", "malformed")(
+            lambda tmp, name=name, text=text: Scenario(_control_table(tmp, name, text))
+        )
+
+    @add("case file nested 50 000 deep", "malformed")
+    def _(tmp):
+        case = tmp / "case.toml"
+        case.write_text("x = " + "[" * 50000 + "]" * 50000 + "\n")
+        return Scenario(_run(case, tmp / "out"))
+
+    @add("record CSV header cell over the CSV field limit", "malformed")
+    def _(tmp):
+        return Scenario(_run(record_case(tmp, csv_text="x" * 200_000 + "\n1\n"), tmp / "out"))
+
+    @add("scatter CSV cell over the CSV field limit", "malformed")
+    def _(tmp):
+        case = buoy_case(tmp)
+        (tmp / "scatter.csv").write_text(
+            "Hs,period,period_kind,probability\n" + "1" * 200_000 + ",8.0,Tz,1.0\n"
+        )
+        return Scenario(_sweep(case, tmp))
+
+    @add("scatter path is a folder", "malformed")
+    def _(tmp):
+        case = buoy_case(tmp)
+        (tmp / "scatter.csv").unlink()
+        (tmp / "scatter.csv").mkdir()
+        return Scenario(_sweep(case, tmp))
+
+    @add("binary calibration history", "malformed")
+    def _(tmp):
+        (tmp / "h.csv").write_bytes(bytes(range(256)) * 8)
+        return Scenario(_calibrate(tmp / "h.csv"))
+
+
+def _regular_wave(tmp: Path, height: float, period: float) -> Path:
+    """The wec_linear example in a regular wave of ``height`` [m] and ``period`` [s]."""
+    case = wec_linear_case(tmp)
+    sea = f'[sea_state]\nkind = "regular"\nheight = {height}\nperiod = {period}\n'
+    case.write_text(case.read_text().replace("[sea_state]\n", sea, 1))
+    return case
+
+
+def _implausible_states(add) -> None:
+    """Issue 28's sea states from a scatter diagram or a regular wave beyond a case's ranges."""
+    for label, row in (("Hs = 5000 m", "5000.0,8.0"), ("a period of 1e4 s", "1.5,1e4")):
+
+        def build(tmp, row=row):
+            case = buoy_case(tmp)
+            (tmp / "scatter.csv").write_text(
+                f"Hs,period,period_kind,probability\n{row},Tz,0.5\n2.5,9.0,Tz,0.5\n"
+            )
+            return Scenario(_sweep(case, tmp))
+
+        add(f"scatter state with {label}", "absurd")(build)
+
+    for n_omega in ("200", "201", "1000"):
+        add(f"undamped linear_buoy, spectral, n_omega = {n_omega}", "absurd")(
+            lambda tmp, n=n_omega: Scenario(
+                _run(
+                    buoy_case(tmp, radiation_damping="0.0", pto_damping="0.0", n_omega=n),
+                    tmp / "out",
+                )
+            )
+        )
+
+    @add("regular wave H = 1000 m, T = 8 s (steepness 10)", "absurd")
+    def _(tmp):
+        return Scenario(_run(_regular_wave(tmp, 1000.0, 8.0), tmp / "out"))
 
 
 @contextmanager

@@ -2,7 +2,11 @@
 
 import json
 import math
+import signal
+import subprocess
+import sys
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -174,3 +178,188 @@ def test_cost_estimate_scales_with_steps_and_workers(tmp_path, monkeypatch):
     with pytest.raises(InputError, match="GiB"):
         guards.check_cost("wec_linear", cfg, runs=8, concurrent=4)
     guards.check_cost("wec_linear", cfg, runs=8, concurrent=4, force=True)
+
+
+def test_regular_wave_steepness_limit_is_michells_one_seventh():
+    """H/L <= 1/7 with the deep-water L = g T^2 / (2 pi): accepted at the limit, not above."""
+    from wearlife.config.guards import check_steepness
+    from wearlife.constants import G
+
+    period = 8.0
+    limit = G * period**2 / (2 * math.pi) / 7.0  # 14.27 m
+    assert check_steepness("h", limit * (1 - 1e-12), period) == pytest.approx(limit)
+    with pytest.raises(InputError, match=r"H/L = 0\.144"):
+        check_steepness("h", limit * 1.01, period)
+    # a wave twice as long in period is four times as long: the limit scales with T^2
+    check_steepness("h", 3.9 * limit, 2 * period)
+    with pytest.raises(InputError):
+        check_steepness("h", 4.1 * limit, 2 * period)
+
+
+def test_scatter_states_obey_the_case_file_ranges():
+    from wearlife.config.guards import check_sea_states
+
+    check_sea_states([0.0, 30.0], [0.5, 40.0], "s.csv")  # the ends of the ranges; a calm bin
+    for hs, period in ((30.01, 8.0), (1.0, 0.49), (1.0, 40.1), (math.nan, 8.0), (-1.0, 8.0)):
+        with pytest.raises(InputError, match=r"scatter s\.csv state 1"):
+            check_sea_states([1.0, hs], [8.0, period], "s.csv")
+
+
+def _buoy(tmp_path, damping: float, n_omega: int):
+    from linear_buoy_cases import buoy_case as constant_buoy
+
+    buoy = {
+        "mass": 2.7e5,
+        "added_mass": 1.35e5,
+        "radiation_damping": 0.0,
+        "pto_damping": damping,
+        "stiffness": 7.897e5,  # omega_n = 1.40 rad/s, inside the grid [0.25, 2.25] rad/s
+    }
+    return constant_buoy(tmp_path, buoy=buoy, spectrum={"n_omega": n_omega})
+
+
+def test_lightly_damped_resonance_resolved_by_two_grid_steps_is_grid_independent(tmp_path):
+    """At two grid steps per half-power width (B / (M + m_a)) the spectral sum has converged."""
+    from wearlife.cases import linear_buoy
+    from wearlife.config.guards import GRID_STEPS_PER_RESONANCE
+    from wearlife.waves.scatter import SeaState
+
+    inertia, step = 4.05e5, 2.0 / 199  # n_omega = 200 on [0.25, 2.25] rad/s
+    at_limit = GRID_STEPS_PER_RESONANCE * step * inertia
+    state = SeaState(hs=1.5, period=9.0, period_kind="Tz")
+
+    def speed(n: int) -> float:
+        cfg = _buoy(tmp_path, 1.05 * at_limit, n).config
+        return linear_buoy.state_model(state, 0, cfg).mean_sliding_speed
+
+    converged = speed(4000)
+    for n in (200, 201, 207, 400):
+        assert speed(n) == pytest.approx(converged, rel=5e-3)
+    with pytest.raises(InputError, match=r"^spectrum\.n_omega = 200: .*n_omega >= 2\d\d"):
+        _buoy(tmp_path, 0.95 * at_limit, 200)
+    with pytest.raises(InputError, match=r"^buoy\.pto_damping = 0\.0: .*undamped"):
+        _buoy(tmp_path, 0.0, 1000)
+
+
+def test_cost_of_a_sweep_counts_the_long_term_duration_of_wec_bodies():
+    """A two-body sweep state simulates [long_term] duration: 3e7 s is refused before work."""
+    import tomllib
+    from pathlib import Path
+
+    from wearlife.config import parse_case
+    from wearlife.config.guards import check_cost, estimate_cost
+
+    example = Path(__file__).resolve().parents[1] / "examples" / "rm3_linear.toml"
+    data = tomllib.loads(example.read_text())
+    data["sea_state"] = {
+        "kind": "irregular",
+        "spectrum": "jonswap",
+        "Hs": 2.5,
+        "Tp": 8.0,
+        "n_harmonics": 50,
+        "omega_min": 0.22,
+        "omega_max": 2.22,
+        "duration": 400.0,
+    }
+    data["long_term"] = {"scatter": "scatter.csv", "duration": 3e7}
+    cfg = parse_case(data, example).config
+    run_alone = estimate_cost("wec_bodies", cfg)
+    per_state = estimate_cost("wec_bodies", cfg, swept=True)
+    assert per_state.seconds == pytest.approx(run_alone.seconds * 3e7 / 400.0, rel=0.05)
+    check_cost("wec_bodies", cfg)  # wearlife run simulates [sea_state] duration
+    with pytest.raises(InputError, match="case size"):
+        check_cost("wec_bodies", cfg, swept=True)
+
+
+@pytest.mark.parametrize(
+    ("signum", "delay", "status", "line"),
+    [
+        (signal.SIGTERM, 3.0, 143, "terminated"),
+        (signal.SIGINT, 5.0, 130, "interrupted"),
+    ],
+)
+def test_a_real_signal_during_a_run_ends_it_and_removes_its_folder(
+    tmp_path, signum, delay, status, line
+):
+    """SIGTERM / SIGINT sent to a running ``wearlife run`` (the WEC case's compiled kernel)."""
+    out = tmp_path / "out"
+    case = Path(__file__).resolve().parents[1] / "src" / "wearlife" / "data" / "wec_sphere.toml"
+    code = "import sys; from wearlife.cli import main; sys.exit(main(sys.argv[1:]))"
+    proc = subprocess.Popen(
+        [sys.executable, "-c", code, "run", str(case), "-o", str(out)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    time.sleep(delay)
+    proc.send_signal(signum)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == status, err
+    assert "Traceback" not in err and err.strip().splitlines()[-1] == line
+    assert not out.exists()
+
+
+def test_cost_estimate_of_the_diesel_case_scales_with_the_crank_angle_steps(monkeypatch):
+    from wearlife.config import guards
+
+    example = Path(__file__).resolve().parents[1] / "examples" / "diesel_12l.toml"
+    cfg = load_case(example).config
+    base = guards.estimate_cost("diesel", cfg)
+    assert base is not None and base.seconds < 600  # the bundled case runs in about a minute
+
+    def stepped(steps_per_cycle: int):
+        sim = cfg.simulation.model_copy(update={"crank_angle_step": 4 * math.pi / steps_per_cycle})
+        return cfg.model_copy(update={"simulation": sim})
+
+    finer = guards.estimate_cost("diesel", stepped(4 * 1440))
+    assert finer.seconds == pytest.approx(4 * base.seconds, rel=1e-6)
+    assert finer.memory_bytes == pytest.approx(4 * base.memory_bytes, rel=1e-6)
+    # the issue's 4 pi / 2e6: refused on a 16 GiB machine (it ran out of memory), not with --force
+    monkeypatch.setattr(guards, "machine_memory", lambda: 16 * 2.0**30)
+    with pytest.raises(InputError, match="GiB"):
+        guards.check_cost("diesel", stepped(2_000_000))
+    guards.check_cost("diesel", stepped(2_000_000), force=True)
+
+
+def test_a_closed_stdout_fails_the_run_with_one_line_and_keeps_nothing(tmp_path):
+    """``wearlife run ... | head -c 0``: the summary cannot be printed, so nothing is kept."""
+    case = record_case(tmp_path)
+    before = snapshot(tmp_path)
+    code = "import sys; from wearlife.cli import main; sys.exit(main(sys.argv[1:]))"
+    proc = subprocess.Popen(
+        [sys.executable, "-c", code, "run", str(case), "-o", str(tmp_path / "out")],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    proc.stdout.close()  # the reader is gone before the command prints
+    err = proc.stderr.read()
+    assert proc.wait(timeout=120) == 2
+    assert err.strip().splitlines() == [
+        "error: stdout = 'closed': its reader closed it (broken pipe); nothing was kept"
+    ]
+    assert snapshot(tmp_path) == before
+
+
+def test_a_file_size_limit_is_one_line_and_exit_2_never_a_crash(tmp_path):
+    """``ulimit -f 100`` while the run writes its NetCDF: refused before HDF5 writes."""
+    import resource
+
+    case = record_case(tmp_path)
+    before = snapshot(tmp_path)
+    code = "import sys; from wearlife.cli import main; sys.exit(main(sys.argv[1:]))"
+
+    def limit_file_size() -> None:
+        resource.setrlimit(resource.RLIMIT_FSIZE, (100 * 1024, resource.RLIM_INFINITY))
+
+    proc = subprocess.run(
+        [sys.executable, "-c", code, "run", str(case), "-o", str(tmp_path / "out")],
+        capture_output=True,
+        text=True,
+        preexec_fn=limit_file_size,
+        timeout=120,
+    )
+    assert proc.returncode == 2, proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and "file too large" in lines[0] and "ulimit -f" in lines[0]
+    assert snapshot(tmp_path) == before

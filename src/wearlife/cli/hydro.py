@@ -170,7 +170,8 @@ def import_file(
         head = {"file": str(path), "body": body, "dof": resolve_dof(ds, dof)}
     rad = file_fit(coeffs, fit_order, omega_max)
     check_fits([(coeffs.source or "fit", rad)], accept=accept_poor_fit, field="--accept-poor-fit")
-    with claim_output(output, command="hydro import", overwrite=overwrite) as folder:
+    inputs = [p for p in (path, mesh) if p is not None]
+    with claim_output(output, command="hydro import", overwrite=overwrite, inputs=inputs) as folder:
         written = _write(coeffs, rad.order, head, folder, rad)
     console.print(f"[green]wrote {len(written)} files to {folder.path}[/green]")
 

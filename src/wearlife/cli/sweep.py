@@ -19,7 +19,7 @@ from rich.table import Table
 from wearlife.cli import options
 from wearlife.cli.app import app, console, err_console, print_table
 from wearlife.cli.reliability_tables import print_reliability
-from wearlife.config import LoadedCase, load_case
+from wearlife.config import LoadedCase, case_inputs, load_case
 from wearlife.config.guards import check_cost
 from wearlife.config.long_term import LongTermSection
 from wearlife.constants import SECONDS_PER_HOUR
@@ -244,14 +244,43 @@ def sweep(
     force: bool = options.FORCE,
 ) -> None:
     """Run the case's state model in every sea state; write long-term life and plots."""
-    start = time.perf_counter()
     check_positive("--connect-timeout", connect_timeout, "s")
     check_positive("--worker-timeout", worker_timeout, "s")
     if workers < 1:
         raise InputError("--workers", workers, "must be >= 1")
     if scheduler is not None:
         check_scheduler_address(scheduler)
-    loaded = load_case(case_file)
+    execute_sweep(
+        load_case(case_file),
+        output,
+        scatter=scatter,
+        workers=workers,
+        scheduler=scheduler,
+        resume=resume,
+        overwrite=overwrite,
+        progress=progress,
+        connect_timeout=connect_timeout,
+        worker_timeout=worker_timeout,
+        force=force,
+    )
+
+
+def execute_sweep(
+    loaded: LoadedCase,
+    output: Path,
+    *,
+    scatter: Path | None,
+    workers: int,
+    scheduler: str | None,
+    resume: bool,
+    overwrite: bool,
+    progress: bool,
+    connect_timeout: float,
+    worker_timeout: float,
+    force: bool,
+) -> None:
+    """The body of ``wearlife sweep`` for a validated case (the command's options checked)."""
+    start = time.perf_counter()
     cfg = loaded.config
     model = state_model_for(loaded.kind)
     sea_kind = getattr(getattr(cfg, "sea_state", None), "kind", "irregular")
@@ -264,7 +293,7 @@ def sweep(
     if getattr(cfg, "wear", None) is None:
         raise InputError("wear", None, "a sweep needs a [wear] table (the seal's wear and life)")
     diagram = diagram_for_case(cfg.long_term, loaded.resolve, scatter)
-    check_cost(loaded.kind, cfg, runs=diagram.size, concurrent=workers, force=force)
+    check_cost(loaded.kind, cfg, runs=diagram.size, concurrent=workers, force=force, swept=True)
     if workers > 1 or scheduler is not None:
         _require("dask.distributed", "--workers", workers, "sweep")
     with claim_output(
@@ -274,6 +303,7 @@ def sweep(
         overwrite=overwrite,
         resume=resume,
         folders=(STATES_DIR,),
+        inputs=[*case_inputs(loaded), *([] if scatter is None else [scatter])],
     ) as folder:
         if resume:
             _check_same_diagram(output / SCATTER_FILE, diagram)
@@ -424,7 +454,11 @@ def reliability(
     overwrite: bool = typer.Option(False, "--overwrite", help="Replace a non-empty folder."),
 ) -> None:
     """Probabilistic life from a finished sweep: MC and FORM P(T < t), R(t), life at target R."""
-    loaded = load_case(case_file)
+    execute_reliability(load_case(case_file), sweep_dir, output, overwrite)
+
+
+def execute_reliability(loaded: LoadedCase, sweep_dir: Path, output: Path, overwrite: bool) -> None:
+    """The body of ``wearlife reliability`` for a validated case."""
     cfg = loaded.config
     spec = getattr(cfg, "reliability", None)
     if spec is None:
@@ -434,7 +468,11 @@ def reliability(
     expected = case_fingerprints(state_model_for(loaded.kind), cfg)
     sweep_summary, diagram, results = read_sweep(sweep_dir, expected)
     with claim_output(
-        output, command="reliability", kind=loaded.kind, overwrite=overwrite
+        output,
+        command="reliability",
+        kind=loaded.kind,
+        overwrite=overwrite,
+        inputs=[*case_inputs(loaded), sweep_dir],
     ) as folder:
         _reliability(loaded, spec, sweep_dir, sweep_summary, diagram, results, folder)
 

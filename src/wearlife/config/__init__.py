@@ -16,6 +16,7 @@ from pydantic import BaseModel, ValidationError
 
 from wearlife.config import diesel, guards, linear_buoy, record, wec, wec_bodies, wec_linear
 from wearlife.config.base import CaseMeta, Model, to_input_error
+from wearlife.config.inputs import input_files
 from wearlife.config.paths import case_file_path
 from wearlife.errors import InputError
 
@@ -41,6 +42,11 @@ class LoadedCase:
     def resolve(self, relative: str, field: str = "path") -> Path:
         """Absolute path of a file named in the case (relative to its folder, or ``wearlife:``)."""
         return case_file_path(relative, self.path.parent, field)
+
+
+def case_inputs(loaded: LoadedCase) -> list[Path]:
+    """The case file and every file it reads (an output folder must hold none of them)."""
+    return [loaded.path, *input_files(loaded.config, loaded.path.parent)]
 
 
 def parse_case(data: dict, path: Path) -> LoadedCase:
@@ -75,6 +81,8 @@ def load_case(path: str | Path) -> LoadedCase:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise InputError("CASE", str(path), f"is not valid TOML ({exc})") from None
+    except RecursionError:
+        raise InputError("CASE", str(path), "is nested too deeply to be a case file") from None
     return parse_case(data, path)
 
 

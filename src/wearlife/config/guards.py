@@ -21,7 +21,19 @@ whole case shows, before any work:
   1.2 % of the amplitude); ten samples per period locate the turning points of the motion
   within 1/20 of a period. A step longer than the wave period gives numbers with no meaning
   (life 59 619 h instead of 3718 h at dt = 20 s);
-* **integers are integers**: ``n_harmonics = 1e7`` is refused, not read as 10 000 000.
+* **integers are integers**: ``n_harmonics = 1e7`` is refused, not read as 10 000 000;
+* **breaking limit** of a regular wave: its steepness H / L, with the deep-water wavelength
+  L = g T^2 / (2 pi), must not exceed Michell's limit 1/7 (0.142; J. H. Michell, "The highest
+  waves in water", Phil. Mag. 1893) — a steeper wave breaks and linear wave theory, on which
+  every excitation model here rests, does not describe it;
+* **resonance of a linear buoy** with constant coefficients (:func:`check_resonance`): the
+  half-power width of the heave resonance, Delta omega = (B + B_pto) / (M + m_a), must span
+  at least :data:`GRID_STEPS_PER_RESONANCE` steps of the frequency grid when the natural
+  frequency omega_n = sqrt(C / (M + m_a)) lies on it (a spectral sum of a narrower peak
+  depends on where the grid points fall: 8 % at one step per width, 0.3 % at two); without
+  damping the response at resonance is unbounded and the life is not defined;
+* **sea states of a scatter diagram** (:func:`check_sea_states`) obey the same ranges of Hs
+  and period as a case file's sea state.
 
 :func:`estimate_cost` gives the memory and time a case needs from its size (time steps,
 output samples, harmonics); :func:`check_cost` refuses a case above
@@ -41,6 +53,7 @@ from typing import Any
 
 from pydantic import BaseModel, ValidationInfo
 
+from wearlife.constants import G
 from wearlife.errors import InputError
 
 TINY = 1e-100
@@ -52,6 +65,10 @@ TIME_LIMIT_S = 86400.0
 #: Steps per shortest wave period of an integrator step, and of an output sample.
 STEPS_PER_PERIOD = 20
 SAMPLES_PER_PERIOD = 10
+#: Grid steps per half-power width of a linear buoy's resonance (see :func:`check_resonance`).
+GRID_STEPS_PER_RESONANCE = 2
+#: Michell's breaking limit of the steepness H / L of a regular wave in deep water.
+BREAKING_STEEPNESS = 1.0 / 7.0
 
 #: (field name, low, high, unit): plausible ranges, wherever the field appears in a case.
 RANGES: tuple[tuple[str, float, float, str], ...] = (
@@ -126,6 +143,15 @@ SECONDS_PER_HARMONIC_SAMPLE = 5.0e-9
 #: sample of a linear run (about 12 columns).
 BYTES_PER_WEC_SAMPLE = 40 * 8 * 3
 BYTES_PER_LINEAR_SAMPLE = 12 * 8 * 3
+#: Cost of the ``diesel`` kind per crank-angle step: [s] per step of one cycle solution (one
+#: speed; the wear feedback solves each speed again at feedback_crown_steps + 1 worn depths)
+#: and [bytes] per step per speed kept for the output. Timing ``wearlife run
+#: examples/diesel_12l.toml`` at 1440, 5760 and 23040 steps per cycle on a shared 2-core
+#: machine gave 7-10 ms of wall time per step for its 4 speeds x 18 cycle solutions
+#: (1.0e-4-1.4e-4 s each) and 1.2-1.9 kB per step per speed of peak memory; the constants are
+#: about twice that.
+SECONDS_PER_DIESEL_STEP = 3.0e-4
+BYTES_PER_DIESEL_STEP = 4.0e3
 
 
 def strict_integer(model: type[BaseModel], value: Any, info: ValidationInfo) -> Any:
@@ -151,6 +177,11 @@ def check_case(kind: str, config: BaseModel) -> None:
     """
     for path, value in _numbers(config):
         check_plausible(path, value)
+    if kind == "linear_buoy":
+        check_resonance(config)
+    sea = getattr(config, "sea_state", None)
+    if getattr(sea, "kind", None) == "regular" and sea.height is not None and sea.period:
+        check_steepness("sea_state.height", sea.height, sea.period)
     for path, value, limit in _time_steps(kind, config):
         if value > limit:
             raise InputError(
@@ -198,6 +229,88 @@ def warn_implausible(path: str, value: float) -> None:
             )
 
 
+def check_steepness(path: str, height: float, period: float) -> float:
+    """Refuse a regular wave steeper than the breaking limit: H / L <= 1/7, L = g T^2 / (2 pi).
+
+    Deep-water wavelength (the longest for the period, so the test is the most lenient one);
+    Michell, "The highest waves in water", Phil. Mag. 1893.
+    """
+    wavelength = G * period**2 / (2.0 * math.pi)
+    if height / wavelength > BREAKING_STEEPNESS:
+        raise InputError(
+            path,
+            height,
+            f"gives the steepness H/L = {height / wavelength:.3g} at T = {period:g} s "
+            f"(L = {wavelength:.4g} m); a wave breaks above H/L = 1/7, so H must be "
+            f"<= {BREAKING_STEEPNESS * wavelength:.4g} m",
+        )
+    return height
+
+
+def check_resonance(config: Any) -> None:
+    """Refuse an undamped, or an unresolved, heave resonance of a ``linear_buoy`` case.
+
+    With constant coefficients the heave response is that of a linear oscillator,
+    H(omega) = 1 / (C - (M + m_a) omega^2 + i (B + B_pto) omega), whose resonance at
+    omega_n = sqrt(C / (M + m_a)) has the half-power width Delta omega = (B + B_pto) / (M + m_a).
+    When omega_n lies in the range of the frequency grid: without damping the response
+    variance, an integral of |H|^2 S over omega, diverges at omega_n; with a width narrower
+    than :data:`GRID_STEPS_PER_RESONANCE` steps of the frequency grid, its sum on the grid
+    depends on the grid. (The shipped hemisphere table, ``radius``,
+    has its own frequency-dependent radiation damping and is not checked.)
+    """
+    buoy, spectrum = config.buoy, config.spectrum
+    if buoy.radius is not None:
+        return
+    damping = buoy.radiation_damping + buoy.pto_damping
+    inertia = buoy.mass + buoy.added_mass
+    omega_n = math.sqrt(buoy.stiffness / inertia)
+    if not spectrum.omega_min <= omega_n <= spectrum.omega_max:
+        return  # a resonance off the sea's frequency grid (a stiff buoy that follows the surface)
+    if damping == 0.0:
+        raise InputError(
+            "buoy.pto_damping",
+            buoy.pto_damping,
+            f"with buoy.radiation_damping = 0 the heave resonance at omega_n = {omega_n:.4g} "
+            "rad/s is undamped: its response is unbounded and the life is not defined; give "
+            "a damping > 0 [N s/m]",
+        )
+    step = (spectrum.omega_max - spectrum.omega_min) / (spectrum.n_omega - 1)
+    width = damping / inertia
+    if width < GRID_STEPS_PER_RESONANCE * step:
+        needed = (
+            math.ceil(GRID_STEPS_PER_RESONANCE * (spectrum.omega_max - spectrum.omega_min) / width)
+            + 1
+        )
+        raise InputError(
+            "spectrum.n_omega",
+            spectrum.n_omega,
+            f"the heave resonance at {omega_n:.4g} rad/s has the half-power width "
+            f"{width:.3g} rad/s (damping {damping:.3g} N s/m), narrower than "
+            f"{GRID_STEPS_PER_RESONANCE} grid steps of {step:.3g} rad/s: the result would "
+            f"depend on the grid; use n_omega >= {needed} or more damping",
+        )
+
+
+def check_sea_states(hs: Any, period: Any, source: str) -> None:
+    """Refuse a scatter diagram state outside the ranges of a case file's Hs and period.
+
+    ``source`` names the diagram in the error. Hs may be 0 (a calm bin); otherwise Hs and the
+    period obey :data:`RANGES` (Hs <= 30 m, 0.5 s <= period <= 40 s).
+    """
+    limits = {field: (low, high, unit) for field, low, high, unit in RANGES}
+    for i, (h, t) in enumerate(zip(hs, period, strict=True)):
+        h, t = float(h), float(t)
+        for name, value, low in (("Hs", h, 0.0), ("period", t, limits["period"][0])):
+            high, unit = limits[name][1], limits[name][2]
+            if not low <= value <= high:  # NaN fails too
+                raise InputError(
+                    f"scatter {source} state {i} {name}",
+                    value,
+                    f"must lie in [{low:g}, {high:g}] {unit}, as in a case file",
+                )
+
+
 def _per_period(path: str) -> int:
     return STEPS_PER_PERIOD if path.endswith(("solver.dt", "excitation_dt")) else SAMPLES_PER_PERIOD
 
@@ -239,7 +352,9 @@ class Cost:
     basis: str
 
 
-def estimate_cost(kind: str, config: BaseModel, *, runs: int = 1) -> Cost | None:
+def estimate_cost(
+    kind: str, config: BaseModel, *, runs: int = 1, swept: bool = False
+) -> Cost | None:
     """Memory and time of a case from its size; None for kinds without a cost model.
 
     Parameters
@@ -250,12 +365,16 @@ def estimate_cost(kind: str, config: BaseModel, *, runs: int = 1) -> Cost | None
         The validated case.
     runs : int
         Sea states run one after another (a sweep); memory is that of one run.
+    swept : bool
+        The runs are a sweep's sea states: each simulates ``[long_term] duration`` where the
+        case sets one (``wec``, ``wec_bodies``).
     """
     if kind in {"wec", "wec_linear", "wec_bodies"}:
         sea = config.sea_state
         duration = sea.duration
-        if kind == "wec" and config.long_term.duration is not None and runs > 1:
-            duration = config.long_term.duration
+        per_state = getattr(getattr(config, "long_term", None), "duration", None)
+        if per_state is not None and (swept or runs > 1):
+            duration = per_state
         steps = duration / config.solver.dt
         samples = duration / config.solver.output_dt
         synth = duration / (getattr(config.solver, "excitation_dt", None) or config.solver.dt)
@@ -267,6 +386,14 @@ def estimate_cost(kind: str, config: BaseModel, *, runs: int = 1) -> Cost | None
             f"{steps:.3g} steps, {samples:.3g} output samples, {sea.n_harmonics} harmonics "
             f"x {synth:.3g} excitation samples"
         )
+    elif kind == "diesel":
+        steps = 4.0 * math.pi / config.simulation.crank_angle_step
+        speeds = len(config.engine.speeds_rpm)
+        wear = config.wear
+        solutions = speeds * (1 + (wear.feedback_crown_steps + 1 if wear.feedback else 0))
+        memory = steps * speeds * BYTES_PER_DIESEL_STEP
+        seconds = steps * solutions * SECONDS_PER_DIESEL_STEP
+        basis = f"{steps:.3g} crank-angle steps per cycle x {solutions} cycle solutions"
     elif kind == "linear_buoy" and config.spectrum.method == "realisation":
         spec = config.spectrum
         samples = spec.duration / spec.time_step
@@ -287,7 +414,13 @@ def machine_memory() -> float:
 
 
 def check_cost(
-    kind: str, config: BaseModel, *, runs: int = 1, concurrent: int = 1, force: bool = False
+    kind: str,
+    config: BaseModel,
+    *,
+    runs: int = 1,
+    concurrent: int = 1,
+    force: bool = False,
+    swept: bool = False,
 ) -> None:
     """Refuse a case whose estimated memory or time is beyond the machine (unless ``force``).
 
@@ -299,7 +432,7 @@ def check_cost(
     InputError
         With the estimate, the limit and the override flag.
     """
-    cost = estimate_cost(kind, config, runs=runs)
+    cost = estimate_cost(kind, config, runs=runs, swept=swept)
     if cost is None or force:
         return
     at_once = max(1, min(concurrent, runs))

@@ -41,6 +41,10 @@ def load_hydrodynamics(
         the solved problem) within 1e-6 relative.
     """
     path = Path(path)
+    if path.is_dir() and not (path / "Nemoh.cal").is_file():
+        raise InputError(
+            "hydrodynamics", str(path), "is a folder but not a NEMOH run folder (no Nemoh.cal)"
+        )
     suffix = ".cal" if path.is_dir() else path.suffix.lower()
     if suffix not in READERS:
         allowed = ", ".join(f"{k} ({v})" for k, v in READERS.items())
