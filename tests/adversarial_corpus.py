@@ -671,7 +671,11 @@ def _capytaine(tmp: Path, edit: Callable | None = None) -> list[str]:
     if edit is not None:
         ds = edit(ds)
     ds.to_netcdf(tmp / "bem.nc", engine="h5netcdf")
-    return ["hydro", "import", str(tmp / "bem.nc"), "-o", str(tmp / "out"), "--order", "2"]
+    # a crude synthetic table: the reader is under test here, not the radiation fit
+    return [
+        "hydro", "import", str(tmp / "bem.nc"), "-o", str(tmp / "out"), "--order", "2",
+        "--accept-poor-fit",
+    ]  # fmt: skip
 
 
 def _malformed_inputs(add) -> None:

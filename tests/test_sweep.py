@@ -231,7 +231,8 @@ def test_resume_fingerprint_covers_the_content_of_the_files_a_case_reads(tmp_pat
     data_dir = Path(__file__).resolve().parents[1] / "src" / "wearlife" / "data"
     shutil.copy(data_dir / "hemisphere_heave.nc", tmp_path / "bem.nc")
     data = tomllib.loads((data_dir / "wec_sphere.toml").read_text())
-    data["buoy"].update(hydrodynamics="bem.nc", hydrostatics="linear")
+    data["buoy"].update(hydrodynamics="bem.nc", hydrostatics="linear", drag_area=78.5)
+    del data["buoy"]["radius"]  # a file body takes its geometry from the file
     data["long_term"] = {"scatter": "scatter.csv"}
 
     def fingerprint() -> str:

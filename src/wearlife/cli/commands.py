@@ -33,7 +33,7 @@ COMMANDS: dict[str, tuple[tuple[str, ...], str]] = {
     ),
     "demo": (
         ("run",),
-        "Run the bundled case: the WEC of Yang, Hals & Moan (sphere, hydraulic PTO, seal life).",
+        "Run the WEC of Yang, Hals & Moan as published (sphere, hydraulic PTO, seal life).",
     ),
     "sweep": (
         ("sweep",),
