@@ -1,7 +1,7 @@
 """Sensitivity table of the fire-ring wear: worn width after the hours and life per variant.
 
 Runs the Diesel case (default: the bundled one) and each variant of
-:data:`wearlife.cases.diesel_sensitivity.VARIANTS`, and prints a markdown table of the worn
+:data:`wearlife.sweep.diesel_sensitivity.VARIANTS`, and prints a markdown table of the worn
 width [um] and life [h] at every speed with the factor to the case's worn width, then the
 largest factor. ``--law thesis`` runs the same table with the thesis's wear law. Usage::
 
@@ -15,8 +15,8 @@ import time
 import tomllib
 from pathlib import Path
 
-from wearlife.cases.diesel_sensitivity import sensitivity
 from wearlife.config import parse_case
+from wearlife.sweep.diesel_sensitivity import sensitivity
 
 CASE = Path(__file__).resolve().parents[1] / "examples" / "diesel_12l.toml"
 

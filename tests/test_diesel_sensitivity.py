@@ -1,4 +1,4 @@
-"""Sensitivity study of the fire-ring wear (cases.diesel_sensitivity), on a fast variant of
+"""Sensitivity study of the fire-ring wear (sweep.diesel_sensitivity), on a fast variant of
 the bundled case: 2 degree crank step, no profile feedback."""
 
 import math
@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pytest
 
-from wearlife.cases.diesel_sensitivity import VARIANTS, sensitivity
 from wearlife.config import parse_case
+from wearlife.sweep.diesel_sensitivity import VARIANTS, sensitivity
 
 CASE = Path(__file__).resolve().parents[1] / "examples" / "diesel_12l.toml"
 
