@@ -35,9 +35,9 @@ from wearlife.cases.wec import (
     sea_state_for,
     simulate_sea_state,
 )
+from wearlife.cases.wec_settings import N_OMEGA
 from wearlife.config import parse_case
 from wearlife.control.hydraulic_linearisation import linearise, pressure_gain
-from wearlife.control.wec_settings import N_OMEGA
 from wearlife.waves.scatter import SeaState
 from wearlife.waves.sea import input_density
 from wearlife.wear.cycles import select_window

@@ -13,6 +13,7 @@ from synthetic_cycle import synthetic_fire_ring_cycle
 from wearlife.cli import main
 from wearlife.constants import SECONDS_PER_HOUR
 from wearlife.errors import InputError
+from wearlife.plots.running_in import fire_ring_figures
 from wearlife.wear.fire_ring import TABLE4, TABLE4_AVERAGE, coefficient_table, diesel_wear
 from wearlife.wear.running_in import mean_worn_width_rate
 
@@ -81,7 +82,7 @@ def test_wear_block_with_synthetic_cycles(cycles):
         c = wear.speeds[i].coefficients
         new, steady = cyc["worn_width_rate_new"].values[i], cyc["worn_width_rate_steady"].values[i]
         assert new == pytest.approx(steady * (c.alpha + c.gamma) / c.gamma, rel=1e-12)
-    for stem, make in wear.figures().items():
+    for stem, make in fire_ring_figures(wear).items():
         assert stem in WEAR_STEMS
         assert make().axes
 

@@ -22,13 +22,15 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from datetime import UTC, datetime
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import xarray as xr
-from matplotlib.figure import Figure
 
 from wearlife import __version__
+
+if TYPE_CHECKING:  # figures are drawn by plots/; writing one needs no matplotlib import
+    from matplotlib.figure import Figure
 
 log = logging.getLogger(__name__)
 

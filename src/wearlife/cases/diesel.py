@@ -41,6 +41,7 @@ from wearlife.engine.ring_dynamics import GroovedRing
 from wearlife.engine.ring_pack_gas import RingPack
 from wearlife.errors import SimulationError
 from wearlife.plots import engine as plots
+from wearlife.plots import running_in as wear_plots
 from wearlife.results import CaseResult, annotate
 from wearlife.tribology.asperity_contact import AsperityContact
 from wearlife.tribology.mixed_friction import (
@@ -454,7 +455,7 @@ def run(loaded: LoadedCase) -> CaseResult:
         "film_thickness": lambda: plots.film_thickness(ds),
         "friction_force": lambda: plots.friction_force(ds),
         "pv_diagram": lambda: plots.pv_diagram(ds, engine.crank),
-        **wear.figures(),
+        **wear_plots.fire_ring_figures(wear),
     }
     hours_ds = wear.hours_dataset()
     if feedback is not None:

@@ -44,9 +44,9 @@ from wearlife.plots import wec as plots_wec
 from wearlife.reliability.life import time_to_wear_limit
 from wearlife.reliability.long_term import StateResult
 from wearlife.results import CaseResult
-from wearlife.sweep.engine import state_seed
 from wearlife.waves.periods import pierson_moskowitz
 from wearlife.waves.scatter import SeaState
+from wearlife.waves.synthesis import state_seed
 from wearlife.wear.archard import wear_rate
 from wearlife.wear.cycles import sliding_statistics
 

@@ -1,6 +1,6 @@
 """The ``wear_record`` case: the wear-and-life chain on a given motion record.
 
-record (time, position[, normal force]) -> :func:`wearlife.wear.motion.analyse_motion`
+record (time, position[, normal force]) -> :func:`wearlife.reliability.motion_life.analyse_motion`
 (sliding statistics, contact pressure, Archard wear, time to the wear limit).
 """
 
@@ -9,8 +9,9 @@ from __future__ import annotations
 from wearlife.config import LoadedCase
 from wearlife.config.record import KIND, RecordCase
 from wearlife.records import read_motion_record
+from wearlife.reliability.motion_life import MotionWearAnalysis, analyse_motion
 from wearlife.results import CaseResult
-from wearlife.wear.motion import MotionWearAnalysis, SlidingFit, analyse_motion, fit_sliding_speed
+from wearlife.wear.motion import SlidingFit, fit_sliding_speed
 
 __all__ = ["KIND", "MotionWearAnalysis", "SlidingFit", "analyse_motion", "fit_sliding_speed", "run"]
 

@@ -4,7 +4,7 @@ sea state -> random-phase harmonics -> excitation force (shipped hemisphere tabl
 Cummins body (state-space radiation) + the hydraulic PTO, drag and latching components on
 the one WEC kernel and solver (:mod:`wearlife.wec.model`) -> motion statistics, spectra,
 energy budget and the seal normal force -> sliding, wear and life via
-:func:`wearlife.wear.motion.analyse_motion`.
+:func:`wearlife.reliability.motion_life.analyse_motion`.
 
 :func:`simulate_sea_state` is that chain without files or plots; :func:`state_model` runs it in
 one sea state of a scatter diagram for ``wearlife sweep`` (registered in
@@ -19,12 +19,12 @@ from dataclasses import dataclass, replace
 import numpy as np
 import xarray as xr
 
+from wearlife.cases.wec_settings import StateControl, state_controls
 from wearlife.config import LoadedCase
 from wearlife.config.record import AnalysisSection
 from wearlife.config.wec import KIND, WecCase, pto_from_config, swept_sea_state
 from wearlife.config.wec_linear import SeaStateSection
 from wearlife.constants import RHO_SEAWATER
-from wearlife.control.wec_settings import StateControl, state_controls
 from wearlife.dynamics.end_stops import EndStops
 from wearlife.errors import SimulationError
 from wearlife.hydraulics.latching import Latching
@@ -37,6 +37,7 @@ from wearlife.plots import wec as plots_wec
 from wearlife.progress import task as progress_task
 from wearlife.reliability.extremes import peak_extras
 from wearlife.reliability.long_term import StateResult, state_failure
+from wearlife.reliability.motion_life import MotionWearAnalysis, analyse_motion
 from wearlife.results import HEAVE_LONG_NAMES, CaseResult, annotate
 from wearlife.stats import moments
 from wearlife.tribology.seal_friction import mean_sealed_pressure as mean_sealed_pressure_of
@@ -45,7 +46,6 @@ from wearlife.waves.scatter import SeaState
 from wearlife.waves.sea import ramp_factor, sea_of
 from wearlife.waves.synthesis import WaveComponents, warn_if_repeating
 from wearlife.wear.cycles import select_window
-from wearlife.wear.motion import MotionWearAnalysis, analyse_motion
 from wearlife.wec.body import Body
 from wearlife.wec.forces import QuadraticDrag
 from wearlife.wec.hydraulic_pto import HydraulicPTO, accumulator_check
@@ -152,7 +152,7 @@ def model_from_config(cfg: WecCase, sea_cfg: SeaStateSection | None = None) -> W
     """Sea, hydrodynamics, buoy, excitation, PTO and latch of ``cfg`` for the sea ``sea_cfg``.
 
     ``sea_cfg`` defaults to the case's own ``[sea_state]``. The PTO and latch are those of
-    the case's ``[control]`` in that sea (:func:`wearlife.control.wec_settings.state_controls`).
+    the case's ``[control]`` in that sea (:func:`wearlife.cases.wec_settings.state_controls`).
     """
     sea_cfg = cfg.sea_state if sea_cfg is None else sea_cfg
     sea, _ = sea_of(sea_cfg)

@@ -8,8 +8,9 @@ hydraulic PTO of Yang, Hals & Moan on the relative motion,
 :class:`~wearlife.wec.relative_hydraulic_pto.RelativeHydraulicPTO` (``"hydraulic"``) ->
 per-body and relative (stroke) statistics, the energy budget, the frequency-domain
 prediction of a regular wave with a linear PTO beside them, and (with a ``[wear]`` table)
-the piston-seal wear from the relative motion (:func:`wearlife.wear.motion.analyse_motion`;
-with the hydraulic PTO the contact pressure is its seal normal force over the contact area).
+the piston-seal wear from the relative motion
+(:func:`wearlife.reliability.motion_life.analyse_motion`; with the hydraulic PTO the contact
+pressure is its seal normal force over the contact area).
 An ``[end_stops]`` table adds cushioned stroke limits on the PTO's relative motion
 (:class:`~wearlife.wec.relative_end_stops.RelativeEndStopsComponent`), with their contacts in
 the summary's ``end_stops`` and a sweep's extras.
@@ -46,13 +47,13 @@ from wearlife.plots import pto as plots_pto
 from wearlife.plots import wec as plots_wec
 from wearlife.progress import task as progress_task
 from wearlife.reliability.long_term import StateResult, state_failure
+from wearlife.reliability.motion_life import MotionWearAnalysis, analyse_motion
 from wearlife.results import CaseResult, annotate
 from wearlife.stats import moments
 from wearlife.tribology.seal_friction import mean_sealed_pressure
 from wearlife.waves.scatter import SeaState
 from wearlife.waves.sea import ramp_factor, sea_of
 from wearlife.waves.synthesis import WaveComponents, warn_if_repeating
-from wearlife.wear.motion import MotionWearAnalysis, analyse_motion
 from wearlife.wec.hydraulic_pto import accumulator_check
 from wearlife.wec.large_motion import end_stop_contacts, end_stop_summary
 from wearlife.wec.model import Excitation, WecMachine, WecResult, simulate

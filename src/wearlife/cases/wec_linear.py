@@ -4,7 +4,7 @@ sea state -> harmonics (random phases) -> excitation force (shipped hemisphere t
 Cummins body with state-space radiation and the :class:`~wearlife.wec.forces.LinearPTO`
 component, on the one WEC kernel and solver (:mod:`wearlife.wec.model`) -> motion
 statistics and spectra -> (with a ``[wear]`` table) sliding, wear and life via
-:func:`wearlife.wear.motion.analyse_motion`.
+:func:`wearlife.reliability.motion_life.analyse_motion`.
 """
 
 from __future__ import annotations
@@ -18,12 +18,12 @@ from wearlife.config.wec_linear import KIND, WecLinearCase
 from wearlife.hydro.buoy import case_hydrodynamics, excitation_force, hydro_summary
 from wearlife.hydro.report import hydro_datasets
 from wearlife.plots import wec as plots_wec
+from wearlife.reliability.motion_life import analyse_motion
 from wearlife.results import HEAVE_LONG_NAMES, CaseResult, annotate
 from wearlife.stats import moments
 from wearlife.waves.analysis import record_spectrum, spectral_peak
 from wearlife.waves.sea import input_density, ramp_factor, sea_of
 from wearlife.waves.synthesis import warn_if_repeating
-from wearlife.wear.motion import analyse_motion
 from wearlife.wec.body import Body
 from wearlife.wec.forces import LinearPTO
 from wearlife.wec.large_motion import (

@@ -6,12 +6,18 @@ Each function takes a Diesel wear dataset (``wear.fire_ring.DieselWear.cycle_dat
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from typing import TYPE_CHECKING
+
 import numpy as np
 import xarray as xr
 from matplotlib.figure import Figure
 
 from wearlife.constants import SECONDS_PER_HOUR
 from wearlife.plots import single_axes
+
+if TYPE_CHECKING:
+    from wearlife.wear.fire_ring import DieselWear
 
 
 def wear_rate_over_cycle(ds: xr.Dataset) -> Figure:
@@ -91,3 +97,18 @@ def coefficient_comparison(table: dict) -> Figure:
         ax.grid(alpha=0.3, axis="y")
     axes[0].legend(fontsize="small")
     return fig
+
+
+def fire_ring_figures(wear: DieselWear) -> dict[str, Callable[[], Figure]]:
+    """Figure factories of a fire ring's wear (stem -> zero-argument function).
+
+    The wear rate over a cycle, the worn width and the mean wear rate against engine hours,
+    and the fitted coefficients beside the thesis's Table 4.
+    """
+    cycle, hours = wear.cycle_dataset(), wear.hours_dataset()
+    return {
+        "wear_rate_cycle": lambda: wear_rate_over_cycle(cycle),
+        "worn_width_hours": lambda: worn_width_vs_hours(hours, wear.limit),
+        "wear_rate_hours": lambda: mean_wear_rate_vs_hours(hours),
+        "wear_coefficients": lambda: coefficient_comparison(wear.summary["coefficient_table"]),
+    }

@@ -31,7 +31,6 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 from rich.progress import (
     BarColumn,
     MofNCompleteColumn,
@@ -43,21 +42,11 @@ from rich.progress import (
 
 from wearlife.errors import InputError, WearlifeError
 from wearlife.results import write_json
+from wearlife.waves.synthesis import state_seed
 
 log = logging.getLogger(__name__)
 
 __all__ = ["SharedCluster", "SweepTask", "run_sweep", "shared_cluster", "state_seed"]
-
-
-def state_seed(base_seed: int, index: int) -> int:
-    """Seed of case ``index`` of a sweep with ``base_seed``.
-
-    ``numpy.random.SeedSequence(base_seed, spawn_key=(index,))``, i.e. the ``index``-th child
-    of ``SeedSequence(base_seed).spawn``, reduced to one 32-bit word: independent streams for
-    the cases, the same on any number of workers and in any order of completion.
-    """
-    ss = np.random.SeedSequence(int(base_seed), spawn_key=(int(index),))
-    return int(ss.generate_state(1, dtype=np.uint32)[0])
 
 
 @dataclass(frozen=True)

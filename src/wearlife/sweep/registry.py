@@ -12,8 +12,8 @@ of workers. Its case schema must have the tables ``wear`` (``allowed_wear`` [m],
 and may have ``reliability`` (:class:`wearlife.config.long_term.ReliabilitySection`).
 
 A new case kind adds one line to :data:`STATE_MODELS`. A model that ends with
-:func:`wearlife.wear.motion.analyse_motion` (as the WEC case does) returns
-:meth:`~wearlife.wear.motion.MotionWearAnalysis.state_result` of its analysis.
+:func:`wearlife.reliability.motion_life.analyse_motion` (as the WEC case does) returns
+:meth:`~wearlife.reliability.motion_life.MotionWearAnalysis.state_result` of its analysis.
 """
 
 from __future__ import annotations

@@ -259,3 +259,14 @@ def warn_if_repeating(components: WaveComponents, duration: float) -> None:
             RepeatPeriodWarning,
             stacklevel=2,
         )
+
+
+def state_seed(base_seed: int, index: int) -> int:
+    """Seed of sea state (sweep case) ``index`` of a sweep with ``base_seed``.
+
+    ``numpy.random.SeedSequence(base_seed, spawn_key=(index,))``, i.e. the ``index``-th child
+    of ``SeedSequence(base_seed).spawn``, reduced to one 32-bit word: independent streams for
+    the cases, the same on any number of workers and in any order of completion.
+    """
+    ss = np.random.SeedSequence(int(base_seed), spawn_key=(int(index),))
+    return int(ss.generate_state(1, dtype=np.uint32)[0])

@@ -22,7 +22,6 @@ import xarray as xr
 
 from wearlife.constants import SECONDS_PER_HOUR
 from wearlife.errors import InputError
-from wearlife.plots import running_in as wear_plots
 from wearlife.wear.calibration import (
     calibrate,
     read_wear_rate_history,
@@ -196,18 +195,6 @@ class DieselWear:
             },
             coords={"speed": [w.speed_rpm for w in self.speeds], "engine_hours": self.hour_grid},
         )
-
-    def figures(self) -> dict:
-        """Figure factories: wear rate over a cycle, worn width and mean rate vs hours, Table 4."""
-        cycle, hours = self.cycle_dataset(), self.hours_dataset()
-        return {
-            "wear_rate_cycle": lambda: wear_plots.wear_rate_over_cycle(cycle),
-            "worn_width_hours": lambda: wear_plots.worn_width_vs_hours(hours, self.limit),
-            "wear_rate_hours": lambda: wear_plots.mean_wear_rate_vs_hours(hours),
-            "wear_coefficients": lambda: wear_plots.coefficient_comparison(
-                self.summary["coefficient_table"]
-            ),
-        }
 
 
 def _lookup(speed: float, table: Mapping, field: str):

@@ -18,17 +18,20 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 import xarray as xr
 
-from wearlife.config.diesel import DieselCase
 from wearlife.constants import SECONDS_PER_HOUR
 from wearlife.engine.cycle import CycleResult
 from wearlife.wear.fire_ring import DieselWear
 from wearlife.wear.mixed_regime_wear import contact_power, steady_power
 from wearlife.wear.running_in import RunningInCoefficients, integrals_of_cycle
 from wearlife.wear.worn_profile import CrownGeometry, FeedbackWear, NodeState, wear_with_feedback
+
+if TYPE_CHECKING:  # the validated case, read by attribute (as wear.fire_ring does)
+    from wearlife.config.diesel import DieselCase
 
 __all__ = ["SpeedFeedback", "WearFeedback", "wear_feedback"]
 

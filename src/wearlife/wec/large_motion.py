@@ -10,9 +10,10 @@ cases' components, and results, are unchanged.
 
 from __future__ import annotations
 
+from typing import Literal, Protocol
+
 import numpy as np
 
-from wearlife.config.wec_linear import BuoySection, EndStopsSection
 from wearlife.dynamics.end_stops import EndStops
 from wearlife.waves.sea import ramp_factor
 from wearlife.waves.synthesis import WaveComponents
@@ -22,13 +23,28 @@ from wearlife.wec.hydrostatics import SphereHydrostatics
 from wearlife.wec.model import WecResult
 
 
-def end_stops_of(section: EndStopsSection | None, half_stroke: float) -> EndStops | None:
+class EndStopsSpec(Protocol):
+    """What the runners read of an ``[end_stops]`` table (the case schema's section)."""
+
+    def stops(self, half_stroke: float) -> EndStops:
+        """The stops of a PTO whose half stroke is ``half_stroke`` [m]."""
+        ...
+
+
+class BuoySpec(Protocol):
+    """What :func:`large_motion_components` reads of a ``[buoy]`` table."""
+
+    hydrostatics: Literal["linear", "nonlinear"]
+    radius: float
+
+
+def end_stops_of(section: EndStopsSpec | None, half_stroke: float) -> EndStops | None:
     """The case's end stops (None when ``[end_stops]`` is absent)."""
     return None if section is None else section.stops(half_stroke)
 
 
 def large_motion_components(
-    buoy: BuoySection,
+    buoy: BuoySpec,
     stops: EndStops | None,
     sea: WaveComponents | None,
     grid: np.ndarray,
