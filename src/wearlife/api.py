@@ -17,8 +17,6 @@ folder and return what they wrote.
 from __future__ import annotations
 
 import json
-from collections.abc import Iterator
-from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -33,7 +31,7 @@ from wearlife.errors import InputError
 from wearlife.outdir import claim_output
 from wearlife.residuals import check_residuals
 from wearlife.results import CaseResult
-from wearlife.sweep.engine import check_scheduler_address
+from wearlife.sweep.run import run_reliability, run_sweep
 
 __all__ = [
     "ReliabilityResult",
@@ -178,19 +176,6 @@ class ReliabilityResult:
         return xr.load_dataset(self.folder / "reliability.nc", engine="h5netcdf")
 
 
-@contextmanager
-def _quiet() -> Iterator[None]:
-    """Silence the CLI console while a command body runs as a library call."""
-    from wearlife.cli.app import console
-
-    before = console.quiet
-    console.quiet = True
-    try:
-        yield
-    finally:
-        console.quiet = before
-
-
 def sweep(
     case: str | Path | LoadedCase,
     folder: str | Path,
@@ -207,38 +192,30 @@ def sweep(
     the command does and returns it. A case from :func:`load_case` (or :func:`parse_case`)
     runs as it is in memory, edits included; the file it came from is not read again.
 
+    The solver residuals of every record of every state are checked; the records above their
+    limits are listed in ``summary["sweep"]["residual_failures"]``.
+
     Raises
     ------
     InputError
         An argument of the wrong type or value, with the message of the command's option.
     """
-    from wearlife.cli.sweep import execute_sweep
-
     _check_type("--workers", workers, (int,), "must be an integer >= 1")
-    if workers < 1:
-        raise InputError("--workers", workers, "must be >= 1")
     if scheduler is not None:
         _check_type("--scheduler", scheduler, (str,), "must be an address (str)")
-        check_scheduler_address(scheduler)
     if scatter is not None:
         scatter = Path(_check_folder("--scatter", scatter))
     _check_flags(resume=resume, overwrite=overwrite)
     output = _check_folder("--output", folder)
-    loaded = _loaded(case)
-    with _quiet():
-        execute_sweep(
-            loaded,
-            output,
-            scatter=scatter,
-            workers=workers,
-            scheduler=scheduler,
-            resume=resume,
-            overwrite=overwrite,
-            progress=False,
-            connect_timeout=10.0,
-            worker_timeout=60.0,
-            force=False,
-        )
+    run_sweep(
+        _loaded(case),
+        output,
+        scatter=scatter,
+        workers=workers,
+        scheduler=scheduler,
+        resume=resume,
+        overwrite=overwrite,
+    )
     return SweepResult(folder=output)
 
 
@@ -253,15 +230,11 @@ def reliability(
 
     Writes ``reliability.nc``, ``reliability_curve.png`` and ``summary.json`` into ``folder``.
     """
-    from wearlife.cli.sweep import execute_reliability
-
     if isinstance(sweep_folder, SweepResult):
         source = sweep_folder.folder
     else:
         source = _check_folder("--from", sweep_folder)
     _check_flags(overwrite=overwrite)
     output = _check_folder("--output", folder)
-    loaded = _loaded(case)
-    with _quiet():
-        execute_reliability(loaded, source, output, overwrite)
+    run_reliability(_loaded(case), source, output, overwrite=overwrite)
     return ReliabilityResult(folder=output)

@@ -16,6 +16,11 @@ Limits (relative, dimensionless):
   converged runs give < 1e-3.
 
 A non-finite residual (no absorbed energy to scale by) is not checked.
+
+A sweep checks the same residuals in every record of every sea state: a state model reports
+them in its result's extras (:data:`STATE_RESIDUAL_LIMITS`: ``energy_residual``,
+``oil_relative_change``), :func:`state_residual_failures` names those above their limits, and
+the sweep lists them in its summary (``sweep.residual_failures``) instead of stopping.
 """
 
 from __future__ import annotations
@@ -26,12 +31,27 @@ from typing import Any
 
 from wearlife.errors import SimulationError
 
+#: |relative energy-balance residual| above which a run is not a result
+ENERGY_RESIDUAL_LIMIT = 0.05
+#: max |V_oil(t) / V_oil(0) - 1| above which a run is not a result
+OIL_RESIDUAL_LIMIT = 0.01
+
 #: kind -> ((summary path, limit of the absolute value, what to change), ...)
 RESIDUAL_LIMITS: dict[str, tuple[tuple[tuple[str, ...], float, str], ...]] = {
     "wec": (
-        (("energy", "balance_residual"), 0.05, "reduce solver.dt or solver.newton_tolerance"),
-        (("oil_conservation", "relative_change"), 0.01, "reduce solver.dt"),
+        (
+            ("energy", "balance_residual"),
+            ENERGY_RESIDUAL_LIMIT,
+            "reduce solver.dt or solver.newton_tolerance",
+        ),
+        (("oil_conservation", "relative_change"), OIL_RESIDUAL_LIMIT, "reduce solver.dt"),
     ),
+}
+
+#: state-result extra -> limit of its absolute value (the residuals a state model reports)
+STATE_RESIDUAL_LIMITS: dict[str, float] = {
+    "energy_residual": ENERGY_RESIDUAL_LIMIT,
+    "oil_relative_change": OIL_RESIDUAL_LIMIT,
 }
 
 
@@ -66,3 +86,22 @@ def _lookup(summary: Mapping[str, Any], path: tuple[str, ...]) -> float | None:
         return float(node)
     except (TypeError, ValueError):
         return None
+
+
+def state_residual_failures(extras: Mapping[str, float]) -> list[tuple[str, float, float]]:
+    """The residuals of one sea state's record above their limits, as (name, value, limit).
+
+    Parameters
+    ----------
+    extras : mapping
+        The extras of a state model's result; residuals it does not report (a closed-form
+        model has none) and non-finite ones are not checked.
+    """
+    failures = []
+    for name, limit in STATE_RESIDUAL_LIMITS.items():
+        value = extras.get(name)
+        if value is None or not math.isfinite(value):
+            continue
+        if abs(value) > limit:
+            failures.append((name, float(value), limit))
+    return failures

@@ -301,11 +301,29 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecCase) -> StateResult:
             np.mean(sim.clamped[select_window(sim.time, _window(sea_cfg, sim.time))])
         ),
         "fallback_steps": float(sim.fallback_steps),
+        **_residual_extras(sim, sea_cfg),
         **({} if wec.model.control is None else wec.model.control.extras()),
         **end_stop_contacts(sim, stops),
         **({} if stops is None else _peak_extras(sim, sea_cfg, stops)),
     }
     return replace(result, extras=extras)
+
+
+def _residual_extras(sim: WecResult, sea_cfg: SeaStateSection) -> dict[str, float]:
+    """The solver residuals of a state's record, as ``wearlife run`` reports them.
+
+    ``energy_residual``: the relative energy-balance residual over the statistics window;
+    ``oil_relative_change``: max |V_oil(t) / V_oil(0) - 1| (:mod:`wearlife.residuals`).
+    """
+    t = sim.time
+    window = _window(sea_cfg, t)
+    sel = (t >= window[0]) & (t <= window[1])
+    i0, i1 = int(np.argmax(sel)), int(len(sel) - 1 - np.argmax(sel[::-1]))
+    oil = sim.output("pto.oil_volume")
+    return {
+        "energy_residual": float(sim.energy_balance(i0, i1)["relative_residual"]),
+        "oil_relative_change": float(np.max(np.abs(oil / oil[0] - 1.0))),
+    }
 
 
 def _peak_extras(sim: WecResult, sea_cfg: SeaStateSection, stops: EndStops) -> dict[str, float]:

@@ -323,6 +323,8 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecBodiesCase) -> StateResu
             "beyond_half_stroke_fraction"
         ]
         extras |= accumulator_check(sim, model.pto)
+        oil = sim.output("pto.oil_volume")
+        extras["oil_relative_change"] = float(np.max(np.abs(oil / oil[0] - 1.0)))
     return replace(result, extras=extras)
 
 
