@@ -16,17 +16,16 @@ water depth 10.9 m; regular wave H = 2.5 m, T = 8 s.
 from __future__ import annotations
 
 import math
-from importlib.resources import as_file, files
 
 import numpy as np
 import pytest
 
+from flap_cases import DAMPING, FLAP, oswec_dataset
 from wearlife.errors import InputError
 from wearlife.hydro.dataset import heave_coefficients
 from wearlife.hydro.frequency_response import LinearPTO as FrequencyPTO
 from wearlife.hydro.frequency_response import frequency_response
 from wearlife.hydro.hinge import HingedBody, kinematic_vector
-from wearlife.hydro.load import load_hydrodynamics
 from wearlife.hydro.resonance import heave_natural_period
 from wearlife.waves.sea import regular_sea
 from wearlife.wec.hinged_body import hinged_body
@@ -34,15 +33,6 @@ from wearlife.wec.model import Excitation, WecMachine, simulate
 from wearlife.wec.multibody import excitation_forces
 from wearlife.wec.rotary_pto import RotaryPTO
 
-FLAP = HingedBody(
-    body="oswec_flap",
-    hinge=(0.0, 0.0, -8.9),
-    reference_point=(0.0, 0.0, -3.9),
-    mass=127_000.0,
-    center_of_mass=(0.0, 0.0, -3.9),
-    inertia=1.85e6,
-)
-DAMPING = 1.2e7  # N m s/rad, WEC-Sim OSWEC example
 HEIGHT, PERIOD = 2.5, 8.0
 RAMP_PERIODS, STEADY_PERIODS = 10, 5
 
@@ -50,8 +40,7 @@ RAMP_PERIODS, STEADY_PERIODS = 10, 5
 @pytest.fixture(scope="module")
 def oswec():
     """The shipped flap coefficients (six DOFs about the centre of mass)."""
-    with as_file(files("wearlife") / "data" / "oswec_flap_capytaine.nc") as path:
-        return load_hydrodynamics(path)
+    return oswec_dataset()
 
 
 @pytest.fixture(scope="module")

@@ -12,20 +12,13 @@
 
 from __future__ import annotations
 
-import dataclasses
 import math
-from importlib.resources import as_file, files
 
 import numpy as np
 import pytest
 
-from paper_pto import paper_pto
+from flap_cases import BARRELS, FLAP, HINGE, ROD_END, flap_pto, oswec_dataset
 from wearlife.errors import InputError
-from wearlife.hydraulics.accumulator import Accumulator
-from wearlife.hydraulics.chamber import Cylinder
-from wearlife.hydraulics.motor import Generator, Shaft
-from wearlife.hydro.hinge import HingedBody
-from wearlife.hydro.load import load_hydrodynamics
 from wearlife.waves.sea import regular_sea
 from wearlife.wec.body import Body
 from wearlife.wec.hinged_body import hinged_body
@@ -33,53 +26,10 @@ from wearlife.wec.linkage_cylinder import Linkage, LinkageCylinder
 from wearlife.wec.model import Excitation, WecMachine, simulate
 from wearlife.wec.multibody import excitation_forces
 
-FLAP = HingedBody(
-    body="oswec_flap",
-    hinge=(0.0, 0.0, -8.9),
-    reference_point=(0.0, 0.0, -3.9),
-    mass=127_000.0,
-    center_of_mass=(0.0, 0.0, -3.9),
-    inertia=1.85e6,
-)
-HINGE = (0.0, -8.9)
-ROD_END = (0.0, -5.9)  # 3 m above the hinge on the flap
-BARRELS = ((4.0, -8.9), (-4.0, -8.9))  # on the base, 4 m fore and aft of the hinge
 #: a one-DOF body for the component's own checks
 RIG = Body.heave(
     mass=1.0, added_mass_inf=0.0, stiffness=1.0, ar=np.zeros((0, 0)), br=np.zeros(0), cr=np.zeros(0)
 )
-
-
-def flap_pto():
-    """The paper's circuit scaled for a flap: a 250 mm bore, 3 m stroke cylinder.
-
-    Forces ~0.7 MN at ~15 MPa (moments ~2 MN m per cylinder at a 2.4 m arm), a 300 cm^3/rad
-    motor, 2 m^3 accumulators, and a generator damping holding the working pressure near
-    13-18 MPa; the seal preload and pressure coefficient scale with the circumference.
-    """
-    base = paper_pto()
-    bore, rod = 0.25, 0.125
-    scale = bore / 0.072
-    return dataclasses.replace(
-        base,
-        cylinder=Cylinder(
-            piston_area=math.pi * bore**2 / 4,
-            rod_area=math.pi * rod**2 / 4,
-            stroke=3.0,
-            dead_volume=0.01,
-        ),
-        valve=dataclasses.replace(base.valve, diameter=0.1),
-        high_pressure=Accumulator(precharge_pressure=12e6, gas_volume=2.0, initial_pressure=18e6),
-        low_pressure=Accumulator(precharge_pressure=1e6, gas_volume=2.0, initial_pressure=2e6),
-        motor=dataclasses.replace(base.motor, displacement=3e-4, inertia=1.0),
-        shaft=Shaft(stiffness=1e5, damping=20.0),
-        generator=Generator(damping=55.0, inertia=5.0),
-        seal=dataclasses.replace(
-            base.seal,
-            preload=base.seal.preload * scale,
-            pressure_coefficient=base.seal.pressure_coefficient * scale,
-        ),
-    )
 
 
 def test_stroke_follows_the_cosine_law():
@@ -104,9 +54,7 @@ def test_moment_arm_is_the_derivative_of_the_stroke(barrel):
 
 @pytest.fixture(scope="module")
 def run():
-    with as_file(files("wearlife") / "data" / "oswec_flap_capytaine.nc") as path:
-        ds = load_hydrodynamics(path)
-    body, _, one = hinged_body(FLAP, ds)
+    body, _, one = hinged_body(FLAP, oswec_dataset())
     pto = flap_pto()
     cylinders = tuple(
         LinkageCylinder(
