@@ -19,7 +19,9 @@ import pytest
 
 from flap_cases import BARRELS, FLAP, HINGE, ROD_END, flap_pto, oswec_dataset
 from wearlife.errors import InputError
+from wearlife.reliability.life import time_to_wear_limit
 from wearlife.waves.sea import regular_sea
+from wearlife.wear.cycles import sliding_statistics
 from wearlife.wec.body import Body
 from wearlife.wec.hinged_body import hinged_body
 from wearlife.wec.linkage_cylinder import Linkage, LinkageCylinder
@@ -105,3 +107,29 @@ def test_piston_outside_the_stroke_is_refused():
     cylinder = LinkageCylinder(pto=flap_pto(), linkage=link)
     with pytest.raises(InputError, match="outside the stroke"):
         cylinder.initial_state(RIG, np.zeros(1))
+
+
+def test_seal_sliding_from_the_stroke_agrees_with_the_stroke_rate(run):
+    """The seal's sliding distance two ways over the steady part (80-160 s), within 1 %.
+
+    Turning points of the stroke record s(t) (Yang, Hals & Moan eqs. 19-20, the wear chain's
+    statistics) against the integral of |ṡ| of the kernel's ṡ = (ds/dθ) θ̇; then the
+    Archard depth rate k p E[s] ν (eq. 24) of the piston seal at the mean normal force over
+    the paper's contact area equals k p times that distance over the window.
+    """
+    t = run.time
+    sel = t >= 80.0 - 1e-9
+    stats = sliding_statistics(t, run.output("cylinder1.stroke"), window=(80.0, t[-1]))
+    rate = np.abs(run.output("cylinder1.stroke_velocity")[sel])
+    integral = float(np.sum(0.5 * (rate[1:] + rate[:-1]) * np.diff(t[sel])))
+    assert stats.sliding_distance == pytest.approx(integral, rel=0.01)
+    k, area = 1e-17, 7.9e-4  # m^2/N; contact area of Yang, Hals & Moan's ring [m^2]
+    pressure = float(np.mean(run.output("cylinder1.normal_force")[sel])) / area
+    life = time_to_wear_limit(
+        allowed_wear=1e-3,
+        wear_coefficient=k,
+        contact_pressure=pressure,
+        sliding_speed=stats.mean_speed,
+    )
+    depth_rate = k * pressure * integral / (t[-1] - 80.0)
+    assert life.wear_rate == pytest.approx(depth_rate, rel=0.01)
