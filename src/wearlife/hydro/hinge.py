@@ -8,7 +8,8 @@ point r (the rotation centre of the file's six DOFs) and turns by
           T = \begin{bmatrix} \hat e \times (r - H) \\ \hat e \end{bmatrix},
 
 the rigid-body kinematic transformation of the six generalised modes (surge, sway, heave,
-roll, pitch, yaw) about r (Newman, "Marine Hydrodynamics", sec. 6.16; WEC-Sim's OSWEC, the
+roll, pitch, yaw) about r: the hinge mode is a generalised mode that is a fixed combination
+of the rigid ones (Newman 1994, "Wave effects on deformable bodies"; WEC-Sim's OSWEC, the
 flap of which rotates about a hinge below its centre of mass). The normal velocity on the
 hull, and so every radiation and excitation quantity, is linear in the modes, hence
 
@@ -17,11 +18,12 @@ hull, and so every radiation and excitation quantity, is linear in the modes, he
           A_{\theta\theta}(\infty) = T^\top A(\infty)\,T,\quad
           X_\theta(\omega) = T^\top X(\omega),
 
-exactly (the same numbers as a BEM solve with the rotation centre at the hinge).
+the same numbers as a BEM solve with the rotation centre at the hinge (to the solver's precision).
 
 The restoring moment is *not* :math:`T^\top C T`: the hydrostatic stiffness of a rotation
 holds the lever arms of the buoyancy and of the weight, which depend on the point turned
-about. About the hinge (Newman, sec. 6.16, eq. 6.181 about an arbitrary origin)
+about. About the hinge (Newman 1977, "Marine Hydrodynamics", ch. 6, the restoring
+coefficients about an arbitrary origin; capytaine's rigid-body hydrostatic stiffness)
 
 .. math:: C_{\theta\theta} = \rho g\,I_{wp} + \rho g V\,(z_B - z_H) - m g\,(z_G - z_H)
           = C_{rr} + \rho g V\,(z_r - z_H) - m g\,(z_G - z_H),
