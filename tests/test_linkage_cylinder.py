@@ -12,6 +12,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -133,3 +134,22 @@ def test_seal_sliding_from_the_stroke_agrees_with_the_stroke_rate(run):
     )
     depth_rate = k * pressure * integral / (t[-1] - 80.0)
     assert life.wear_rate == pytest.approx(depth_rate, rel=0.01)
+
+
+def test_one_cylinder_at_rest_holds_the_static_equilibrium():
+    """One cylinder in still water: the flap stays where p_L A_rod ds/dθ balances C θ.
+
+    Within 2 % of that angle (the equilibrium takes ds/dθ at θ = 0); both accumulators
+    start at the LP pressure, so the motor does not move oil between them.
+    """
+    body, _, _ = hinged_body(FLAP, oswec_dataset())
+    pto = flap_pto()
+    pto = dataclasses.replace(pto, high_pressure=pto.low_pressure)
+    link = Linkage(hinge=HINGE, rod_end=ROD_END, barrel=BARRELS[0])
+    cylinder = LinkageCylinder(pto=pto, linkage=link, dof=FLAP.dof)
+    machine = WecMachine(body=body, components=(cylinder,))
+    rest = simulate(machine, duration=40.0, dt=0.01, output_dt=0.1)
+    moment = pto.low_pressure.initial_pressure * pto.cylinder.rod_area * link.stroke(0.0)[1]
+    theta0 = moment / float(body.stiffness[0, 0])
+    assert rest.position[0] == pytest.approx(theta0, rel=1e-12)
+    assert np.max(np.abs(rest.position - theta0)) < 0.02 * abs(theta0)
