@@ -3,10 +3,16 @@
 * the Weibull tail fit recovers Rayleigh peaks (k = 2, lambda = sqrt(2) sigma);
 * on a long narrow-band Gaussian record the half-cycle peaks come at the zero-crossing rate
   and the tail fitted to a short part predicts the exceedances counted in the whole record;
+* the largest of N Weibull peaks: its closed-form quantiles against sampled maxima;
+* one impact on a stop: the undamped spring's peak force v sqrt(m k) and no loss, the linear
+  law's closed-form restitution, Hunt & Crossley's e ~ 1 - 2/3 c v for small c v;
+* the expected end-stop energy (Gauss-Laguerre) against a direct quadrature over the tail;
 * the climate's contacts per year are the closed-form sum q_i n_i (1 yr / D);
 * (slow) a WEC state whose stops are close enough for contacts to be frequent: the contacts
   of a 3 h state estimated from 1500 s records agree with those counted in a direct
-  11 000 s simulation.
+  11 000 s simulation;
+* (slow) the top operating row of the climate (Hs 4.75 m): the largest heave of a 3 h state
+  from 1500 s records against the maxima of direct 11 000 s simulations.
 """
 
 import tomllib
@@ -19,6 +25,7 @@ import pytest
 from wearlife.cases.wec import state_model
 from wearlife.config import parse_case
 from wearlife.constants import SECONDS_PER_YEAR
+from wearlife.dynamics.end_stops import EndStops, restitution_linear, single_impact
 from wearlife.errors import InputError
 from wearlife.reliability.extremes import (
     PeakTail,
@@ -27,8 +34,10 @@ from wearlife.reliability.extremes import (
     half_cycle_peaks,
     peak_extras,
     state_extremes,
+    stop_extras,
 )
 from wearlife.reliability.long_term import NOT_OPERATING, StateResult
+from wearlife.sweep.states import swept_config
 from wearlife.waves.scatter import ScatterDiagram, SeaState
 
 CASE = Path(__file__).resolve().parents[1] / "src" / "wearlife" / "data" / "wec_sphere.toml"
@@ -82,9 +91,60 @@ def test_too_few_peaks_is_an_input_error_and_a_short_record_has_no_tails():
     assert peak_extras(np.sin(t), 30.0) == {}  # 4-5 half cycles a side
 
 
+def test_largest_peak_quantiles_match_sampled_maxima():
+    tail = PeakTail(rate=0.1, scale=1.5, shape=1.7)
+    duration = 10_000.0  # 1000 peaks
+    rng = np.random.default_rng(11)
+    maxima = np.max(1.5 * rng.weibull(1.7, (4000, 1000)), axis=1)
+    for p in (0.1, 0.5, 0.9):
+        assert tail.largest_quantile(duration, p) == pytest.approx(np.quantile(maxima, p), rel=0.01)
+    assert tail.largest_quantile(duration, np.exp(-1.0)) == pytest.approx(
+        tail.most_probable_largest(duration), rel=1e-12
+    )
+
+
+MASS = 4.0e5  # kg, M + A_inf of the bundled buoy's order
+SPEEDS = np.array([0.2, 1.0, 3.0])  # m/s
+
+
+def test_undamped_impact_keeps_its_energy_at_the_spring_peak_force():
+    stops = EndStops(stiffness=4e7, damping=0.0, law="hunt_crossley")
+    force, energy = single_impact(stops, MASS, SPEEDS)
+    assert force == pytest.approx(SPEEDS * np.sqrt(MASS * 4e7), rel=1e-5)
+    assert np.all(np.abs(energy) < 1e-6 * 0.5 * MASS * SPEEDS**2)
+
+
+def test_impact_restitution_matches_the_closed_forms():
+    kinetic = 0.5 * MASS * SPEEDS**2
+    linear = EndStops(stiffness=4e7, damping=2e6, law="linear")
+    e = np.sqrt(1.0 - single_impact(linear, MASS, SPEEDS)[1] / kinetic)
+    assert e == pytest.approx(restitution_linear(MASS, 4e7, 2e6), rel=1e-4)
+    soft = EndStops(stiffness=4e7, damping=0.01, law="hunt_crossley")
+    e = np.sqrt(1.0 - single_impact(soft, MASS, SPEEDS)[1] / kinetic)
+    assert e == pytest.approx(1.0 - 2.0 / 3.0 * 0.01 * SPEEDS, rel=2e-3)
+
+
+def test_expected_end_stop_energy_is_the_integral_over_the_tail():
+    tail = PeakTail(rate=0.1, scale=1.4, shape=1.8)
+    stops = EndStops(lower=-3.0, upper=3.0, stiffness=4e7, damping=0.5, law="hunt_crossley")
+    speed, force, energy = tail.impacts(3.0, 10_800.0, stops, MASS)
+    # direct quadrature of nu D int_a^inf E(omega sqrt(y^2 - a^2)) f(y) dy
+    y = np.linspace(3.0, 12.0, 4001)
+    density = (1.8 / 1.4) * (y / 1.4) ** 0.8 * np.exp(-((y / 1.4) ** 1.8))
+    v = 2 * np.pi * 0.1 * np.sqrt(y**2 - 9.0)
+    expected = 0.1 * 10_800.0 * np.trapezoid(single_impact(stops, MASS, v)[1] * density, y)
+    assert energy == pytest.approx(expected, rel=1e-3)
+    y_mp = tail.most_probable_largest(10_800.0)
+    assert speed == pytest.approx(2 * np.pi * 0.1 * np.sqrt(y_mp**2 - 9.0), rel=1e-12)
+    assert force == pytest.approx(single_impact(stops, MASS, speed)[0][0], rel=1e-12)
+    # a stop beyond the most probable largest peak: no largest impact, some energy
+    assert tail.impacts(6.0, 10_800.0, stops, MASS)[:2] == (0.0, 0.0)
+
+
 def test_contacts_per_year_are_the_probability_weighted_sum():
     tail = {"rate": 0.1, "scale": 1.4, "shape": 2.0}
-    extras = {"extremes.mean": 0.0, "extremes.stop_lower": -2.0, "extremes.stop_upper": 2.0}
+    stops = EndStops(lower=-2.0, upper=2.0, stiffness=4e7, damping=0.5, law="hunt_crossley")
+    extras = {"extremes.mean": 0.0, **stop_extras(stops, MASS)}
     for side in ("upper", "lower"):
         extras.update({f"extremes.{side}_{k}": v for k, v in tail.items()})
     state = StateResult(
@@ -103,35 +163,73 @@ def test_contacts_per_year_are_the_probability_weighted_sum():
     assert out["top_states"][0]["index"] == 1 and out["top_states"][0]["share"] == 1.0
     mp = 1.4 * np.log(0.1 * 10_800.0) ** 0.5
     assert out["largest_heave"] == pytest.approx(mp, rel=1e-12)
+    speed, force, energy = PeakTail(**tail).impacts(2.0, 10_800.0, stops, MASS)
+    assert out["largest_impact_speed"] == speed
+    assert out["largest_impact_force"] == pytest.approx(force, rel=1e-12)
+    assert out["top_states"][0]["end_stop_energy_per_state"] == pytest.approx(2 * energy)
+    assert out["end_stop_energy_per_year"] == pytest.approx(
+        0.6 * 2 * energy * SECONDS_PER_YEAR / 10_800
+    )
     assert climate_extremes(d, [NOT_OPERATING, NOT_OPERATING], 10_800.0) is None
 
 
 LEVEL = 2.0  # m: stops this close give tens of contacts in a 3 h Hs 3.25 m state
+DIRECT = 11_000.0  # s: 3 h of statistics after the 200 s start
+TOLERANCE = 0.12
 
 
-def _config(duration):
+def _config(duration, level=None):
+    """The bundled case as the sweep simulates it (random frequency spacing: no repeats)."""
     data = tomllib.loads(CASE.read_text())
-    data["end_stops"].update(lower=-LEVEL, upper=LEVEL)
+    if level is not None:
+        data["end_stops"].update(lower=-level, upper=level)
     data["long_term"].update(duration=duration, stats_window=[200.0, duration])
-    return parse_case(data, CASE).config
+    cfg = parse_case(data, CASE).config
+    return swept_config(cfg, cfg.long_term.random_spacing)
+
+
+def _extremes(sea, seeds, level=None):
+    """Statistics of 3 records of 1500 s and the extras of direct 3 h runs of ``seeds``."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        estimates = [
+            state_extremes(
+                state_model(sea, seed, _config(1500.0, level)).extras, duration=DIRECT - 200.0
+            )
+            for seed in range(3)
+        ]
+        direct = [state_model(sea, seed, _config(DIRECT, level)).extras for seed in seeds]
+    return estimates, direct
 
 
 @pytest.mark.slow
 def test_contacts_per_3_hours_from_1500_s_records_match_a_direct_3_hour_run():
-    sea = SeaState(hs=3.25, period=11.5, period_kind="Tp")
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        direct = state_model(sea, 99, _config(11_000.0)).extras
-        estimates = [
-            state_extremes(
-                state_model(sea, seed, _config(1500.0)).extras,
-                lower=-LEVEL,
-                upper=LEVEL,
-                duration=11_000.0,
-            )
-            for seed in range(3)
-        ]
+    estimates, (direct,) = _extremes(SeaState(hs=3.25, period=11.5, period_kind="Tp"), [99], LEVEL)
     counted = direct["end_stop_contacts"]
     assert counted > 50  # frequent enough to count
     mean = np.mean([e["contacts"] for e in estimates])
     assert mean == pytest.approx(counted, rel=0.25)
+
+
+@pytest.mark.slow
+def test_largest_heave_of_the_top_row_from_1500_s_records_matches_direct_3_hour_runs():
+    sea = SeaState(hs=4.75, period=10.5, period_kind="Tp")  # the row's most probable state
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        records = [state_model(sea, seed, _config(1500.0)).extras for seed in range(3)]
+        direct = [state_model(sea, seed, _config(DIRECT)).extras for seed in (99, 100, 101, 102)]
+    duration = DIRECT - 200.0
+    # the median of the 3 h maximum of |heave|, both sides' tails together:
+    # P(max <= y) = P_upper(y) P_lower(y) = 1/2
+    levels = np.linspace(3.0, 6.0, 3001)
+    medians = []
+    for extras in records:
+        m = extras["extremes.mean"]
+        tails = [
+            PeakTail(**{k: extras[f"extremes.{side}_{k}"] for k in ("rate", "scale", "shape")})
+            for side in ("upper", "lower")
+        ]
+        n = tails[0].exceedances(levels - m, duration) + tails[1].exceedances(levels + m, duration)
+        medians.append(np.interp(np.log(2.0), n[::-1], levels[::-1]))
+    counted = np.median([d["position_max_abs"] for d in direct])
+    assert np.mean(medians) == pytest.approx(counted, rel=TOLERANCE)

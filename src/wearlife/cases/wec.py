@@ -35,7 +35,7 @@ from wearlife.hydro.state_space import RadiationStateSpace
 from wearlife.plots import pto as plots_pto
 from wearlife.plots import wec as plots_wec
 from wearlife.progress import task as progress_task
-from wearlife.reliability.extremes import peak_extras
+from wearlife.reliability.extremes import peak_extras, stop_extras
 from wearlife.reliability.long_term import StateResult, state_failure
 from wearlife.results import HEAVE_LONG_NAMES, CaseResult, annotate
 from wearlife.stats import moments
@@ -279,8 +279,8 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecCase) -> StateResult:
     extras also hold the end-stop contacts of the whole record
     (:func:`wearlife.wec.large_motion.end_stop_contacts`: count, largest peak force and
     impact speed, energy dissipated in the stops), as ``wearlife run``'s ``end_stops``, and the
-    Weibull tails of the heave's peaks with the stops' levels (``extremes.*``,
-    :mod:`wearlife.reliability.extremes`).
+    Weibull tails of the heave's peaks with the stops and the impacting mass M + A_inf
+    (``extremes.*``, :mod:`wearlife.reliability.extremes`).
     """
     sea_cfg = sea_state_for(cfg, sea_state, seed)
     try:
@@ -303,13 +303,19 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecCase) -> StateResult:
         "fallback_steps": float(sim.fallback_steps),
         **({} if wec.model.control is None else wec.model.control.extras()),
         **end_stop_contacts(sim, stops),
-        **({} if stops is None else _peak_extras(sim, sea_cfg, stops)),
+        **(
+            {}
+            if stops is None
+            else _peak_extras(sim, sea_cfg, stops, wec.mass + wec.coeffs.added_mass_inf)
+        ),
     }
     return replace(result, extras=extras)
 
 
-def _peak_extras(sim: WecResult, sea_cfg: SeaStateSection, stops: EndStops) -> dict[str, float]:
-    """Peak tails of the heave over the statistics window and the stops' engagement levels.
+def _peak_extras(
+    sim: WecResult, sea_cfg: SeaStateSection, stops: EndStops, mass: float
+) -> dict[str, float]:
+    """Peak tails of the heave over the statistics window, the stops and the impacting mass.
 
     :func:`wearlife.reliability.extremes.peak_extras`: the extremes of the state over its real
     duration (``[long_term] state_duration``) follow from them after the sweep.
@@ -319,7 +325,7 @@ def _peak_extras(sim: WecResult, sea_cfg: SeaStateSection, stops: EndStops) -> d
     tails = peak_extras(sim.position[sel], window[1] - window[0])
     if not tails:
         return {}
-    return {**tails, "extremes.stop_lower": stops.lower, "extremes.stop_upper": stops.upper}
+    return {**tails, **stop_extras(stops, mass)}
 
 
 def run(loaded: LoadedCase) -> CaseResult:

@@ -182,6 +182,57 @@ def restitution_linear(mass: float, stiffness: float, damping: float) -> float:
     return math.exp(-beta * (math.pi - 2.0 * math.atan(beta / omega)) / omega)
 
 
+#: Time steps over the duration of a free-spring contact in :func:`single_impact`.
+IMPACT_STEPS = 1000
+
+
+@njit(cache=True)
+def _impact(v0, m, k, c, n, law, dt, max_steps):
+    """(peak force [N], separation speed [m/s]) of one impact, RK4 in time (compiled)."""
+    d, r, peak = 0.0, v0, 0.0
+    for _ in range(max_steps):
+        a1 = -contact_force(d, r, k, c, n, law)[0] / m
+        a2 = -contact_force(d + 0.5 * dt * r, r + 0.5 * dt * a1, k, c, n, law)[0] / m
+        d3, r3 = d + 0.5 * dt * (r + 0.5 * dt * a1), r + 0.5 * dt * a2
+        a3 = -contact_force(d3, r3, k, c, n, law)[0] / m
+        a4 = -contact_force(d + dt * (r + 0.5 * dt * a2), r + dt * a3, k, c, n, law)[0] / m
+        d += dt * (r + dt * (a1 + a2 + a3) / 6.0)
+        r += dt * (a1 + 2.0 * a2 + 2.0 * a3 + a4) / 6.0
+        f = contact_force(d, r, k, c, n, law)[0]
+        peak = max(peak, f)
+        if d <= 0.0 or (r < 0.0 and f == 0.0):
+            break
+    return peak, -r
+
+
+def single_impact(stops: EndStops, mass: float, speed) -> tuple[np.ndarray, np.ndarray]:
+    r"""Peak force [N] and dissipated energy [J] of a mass hitting a stop at ``speed`` [m/s].
+
+    The contact alone, :math:`m\ddot\delta = -F_c(\delta, \dot\delta)` from
+    :math:`\delta = 0,\ \dot\delta = v_0` until the force is zero again with the mass
+    leaving at :math:`v_1` (4th-order Runge-Kutta, :data:`IMPACT_STEPS` steps over the
+    free-spring contact time :math:`\delta_0 / v_0`,
+    :math:`k\delta_0^{n+1}/(n+1) = m v_0^2/2`); the dissipated energy is
+    :math:`m (v_0^2 - v_1^2)/2` (the energy still stored when the no-tension clamp lets go is
+    lost with it, as in :func:`contact_force`). Other forces on the body (waves, PTO) are left
+    out: the contact, of the order of :math:`\pi\sqrt{m/k}`, is short against the wave
+    period. ``mass`` is the impacting mass (a floating body's M + A_inf).
+    """
+    m = check_positive("mass", mass, "kg")
+    v = np.atleast_1d(np.asarray(speed, dtype=float))
+    _, _, k, c, n, law = stops.kernel_args()
+    peak = np.zeros_like(v)
+    energy = np.zeros_like(v)
+    for i, v0 in enumerate(v):
+        if not v0 > 0.0:
+            continue
+        d0 = (0.5 * (n + 1.0) * m * v0**2 / k) ** (1.0 / (n + 1.0))
+        dt = d0 / v0 / IMPACT_STEPS
+        peak[i], v1 = _impact(v0, m, k, c, n, law, dt, 100 * IMPACT_STEPS)
+        energy[i] = 0.5 * m * (v0**2 - v1**2)
+    return peak, energy
+
+
 @dataclass(frozen=True, kw_only=True)
 class EndStopContacts:
     """Contacts with the end stops in one time history.

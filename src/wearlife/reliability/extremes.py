@@ -7,8 +7,9 @@ about its mean :math:`m`: the largest excursion :math:`y` of each half cycle abo
 .. math:: P(Y > y) = \\exp[-(y/\\lambda)^k],
 
 fitted to the upper half of the peaks (the tail that matters), by least squares of
-:math:`\\ln(-\\ln \\hat P) = k \\ln y - k \\ln \\lambda` with the plotting positions
-:math:`\\hat P_i = (n - i + 0.5)/n` of the sorted peaks. A narrow-band Gaussian motion has
+:math:`\\ln(-\\ln \\hat P) = k \\ln y - k \\ln \\lambda` with Hazen's plotting positions
+:math:`\\hat P_j = (n - j + 0.5)/n` of the peaks sorted ascending, :math:`j = 1 \\ldots n`
+(the largest of the record at :math:`0.5/n`). A narrow-band Gaussian motion has
 Rayleigh peaks, :math:`k = 2` and :math:`\\lambda = \\sqrt 2\\,\\sigma` (Ochi, "Ocean Waves: the
 stochastic approach", ch. 3); latching, end stops and nonlinear restoring move :math:`k`.
 
@@ -26,6 +27,19 @@ expected contacts of state :math:`i` in :math:`D`. The tail is fitted to the fre
 peaks; where the stops engage they cap the motion, so the largest excursion is that of the
 motion without stops (a bound of the stroke the stops must absorb), and the contacts are
 those of the peaks that reach a stop.
+
+Impacts: a half cycle of amplitude :math:`y` about the mean passes a stop at distance
+:math:`a` at the speed :math:`v(y) = \\omega\\sqrt{y^2 - a^2}` of a harmonic oscillation,
+:math:`\\omega = 2\\pi\\nu` (one peak a side per cycle), and the stop takes it as a single
+impact of the body's M + A_inf (:func:`wearlife.dynamics.end_stops.single_impact`: peak
+force :math:`F(v)`, dissipated energy :math:`E(v)`). Per state of duration :math:`D`:
+
+* the largest impact is that of the most probable largest peak, :math:`F(v(y_{mp}))`
+  (0 when :math:`y_{mp} \\le a`);
+* the expected energy the stops dissipate is
+  :math:`\\nu D \\int_a^\\infty E(v(y))\\,f(y)\\,dy = \\nu D\\,e^{-(a/\\lambda)^k}
+  \\int_0^\\infty E(v(y(z)))\\,e^{-z}\\,dz` with :math:`(y/\\lambda)^k = (a/\\lambda)^k + z`,
+  by Gauss-Laguerre quadrature (:data:`LAGUERRE_NODES` nodes).
 """
 
 from __future__ import annotations
@@ -35,12 +49,19 @@ from dataclasses import dataclass
 import numpy as np
 
 from wearlife.constants import SECONDS_PER_YEAR
+from wearlife.dynamics.end_stops import LAWS, EndStops, single_impact
 from wearlife.errors import InputError, check_positive
 from wearlife.reliability.long_term import StateResult
 from wearlife.waves.scatter import ScatterDiagram
 
 #: Fewest peaks of one side whose tail is fitted.
 MIN_PEAKS = 10
+
+#: Gauss-Laguerre nodes of the expected end-stop energy (module docstring).
+LAGUERRE_NODES = 16
+
+#: ``extremes.*`` extras of the stops a state model reports beside the peak tails.
+STOP_KEYS = ("lower", "upper", "stiffness", "damping", "exponent", "law")
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -61,6 +82,39 @@ class PeakTail:
         """:math:`\\lambda (\\ln \\nu D)^{1/k}` [m from the mean]; 0 for fewer than e peaks."""
         n = self.rate * duration
         return self.scale * float(np.log(n)) ** (1.0 / self.shape) if n > np.e else 0.0
+
+    def largest_quantile(self, duration: float, probability: float) -> float:
+        """Level [m from the mean] the largest peak in ``duration`` stays below at ``probability``.
+
+        With the :math:`N = \\nu D` peaks independent,
+        :math:`P(\\max \\le y) = [1 - e^{-(y/\\lambda)^k}]^N
+        \\approx \\exp[-N e^{-(y/\\lambda)^k}]`,
+        so :math:`y_p = \\lambda [\\ln N - \\ln(-\\ln p)]^{1/k}`: the median at
+        :math:`p = 1/2`, the most probable largest at :math:`p = 1/e`.
+        """
+        z = float(np.log(self.rate * duration) - np.log(-np.log(probability)))
+        return self.scale * max(z, 0.0) ** (1.0 / self.shape)
+
+    def impacts(
+        self, level: float, duration: float, stops: EndStops, mass: float
+    ) -> tuple[float, float, float]:
+        """Impacts on a stop ``level`` [m] from the mean in ``duration`` [s] (module docstring).
+
+        ``(speed, force, energy)``: impact speed [m/s] and peak force [N] of the most probable
+        largest peak, expected energy dissipated in the stop [J]; ``mass`` [kg] the impacting
+        mass.
+        """
+        a = max(level, 0.0)
+        omega = 2.0 * np.pi * self.rate
+        k, lam = self.shape, self.scale
+        z, w = np.polynomial.laguerre.laggauss(LAGUERRE_NODES)
+        y = np.concatenate(
+            [[self.most_probable_largest(duration)], ((a / lam) ** k + z) ** (1.0 / k) * lam]
+        )
+        speed = omega * np.sqrt(np.maximum(y**2 - a**2, 0.0))
+        force, energy = single_impact(stops, mass, speed)
+        expected = self.exceedances(a, duration) * float(np.sum(w * energy[1:]))
+        return float(speed[0]), float(force[0]), expected
 
 
 def half_cycle_peaks(x: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
@@ -96,9 +150,9 @@ def fit_tail(peaks: np.ndarray, record_length: float) -> PeakTail:
         raise InputError(
             "peaks", n, f"need at least {MIN_PEAKS} half-cycle peaks to fit their tail"
         )
-    p = (n - np.arange(n) + 0.5) / n
+    p = (n - np.arange(1, n + 1) + 0.5) / n
     tail = slice(n // 2, n)
-    yy, pp = y[tail], np.minimum(p[tail], 1.0 - 1e-12)
+    yy, pp = y[tail], p[tail]
     keep = yy > 0.0
     shape, intercept = np.polyfit(np.log(yy[keep]), np.log(-np.log(pp[keep])), 1)
     return PeakTail(rate=n / t, scale=float(np.exp(-intercept / shape)), shape=float(shape))
@@ -136,23 +190,55 @@ def tails_of(extras: dict[str, float]) -> tuple[float, PeakTail, PeakTail] | Non
     return extras["extremes.mean"], upper, lower
 
 
-def state_extremes(
-    extras: dict[str, float], *, lower: float, upper: float, duration: float
-) -> dict[str, float] | None:
-    """Expected contacts beyond ``lower``/``upper`` [m] and most probable largest excursions.
+def stop_extras(stops: EndStops, mass: float) -> dict[str, float]:
+    """``extremes.stop_*`` and ``extremes.impact_mass`` extras of a state's stops and body."""
+    lower, upper, k, c, n, law = stops.kernel_args()
+    values = dict(zip(STOP_KEYS, (lower, upper, k, c, n, float(law)), strict=True))
+    return {
+        **{f"extremes.stop_{key}": v for key, v in values.items()},
+        "extremes.impact_mass": mass,
+    }
 
-    ``contacts``: expected peaks beyond either stop in ``duration`` [s];
-    ``largest_upper`` / ``largest_lower``: most probable largest position above / below
-    [m, positions, lower < 0 < upper]; None when the state has no peak tails.
+
+def _stops_of(extras: dict[str, float]) -> EndStops:
+    """The :class:`EndStops` of :func:`stop_extras`."""
+    law = {code: name for name, code in LAWS.items()}[int(extras["extremes.stop_law"])]
+    return EndStops(
+        lower=extras["extremes.stop_lower"],
+        upper=extras["extremes.stop_upper"],
+        stiffness=extras["extremes.stop_stiffness"],
+        damping=extras["extremes.stop_damping"],
+        exponent=extras["extremes.stop_exponent"],
+        law=law,
+    )
+
+
+def state_extremes(extras: dict[str, float], *, duration: float) -> dict[str, float] | None:
+    """A state's extremes in ``duration`` [s] from its :func:`peak_extras` and :func:`stop_extras`.
+
+    ``contacts``: expected peaks beyond either stop; ``largest_upper`` / ``largest_lower``:
+    most probable largest position above / below [m, positions, lower < 0 < upper];
+    ``largest_impact_speed`` [m/s] and ``largest_impact_force`` [N]: the larger of the two
+    stops' impacts of the most probable largest peak; ``end_stop_energy``: expected energy
+    dissipated in both stops [J] (module docstring). None when the state has no peak tails.
     """
     tails = tails_of(extras)
     if tails is None:
         return None
     m, up, low = tails
+    stops, mass = _stops_of(extras), extras["extremes.impact_mass"]
+    hits = [
+        up.impacts(stops.upper - m, duration, stops, mass),
+        low.impacts(m - stops.lower, duration, stops, mass),
+    ]
     return {
-        "contacts": up.exceedances(upper - m, duration) + low.exceedances(m - lower, duration),
+        "contacts": up.exceedances(stops.upper - m, duration)
+        + low.exceedances(m - stops.lower, duration),
         "largest_upper": m + up.most_probable_largest(duration),
         "largest_lower": m - low.most_probable_largest(duration),
+        "largest_impact_speed": max(h[0] for h in hits),
+        "largest_impact_force": max(h[1] for h in hits),
+        "end_stop_energy": sum(h[2] for h in hits),
     }
 
 
@@ -164,17 +250,7 @@ def climate_extremes(
     None when no state reports peak tails (a model without them, or a case without stops).
     """
     d = check_positive("long_term.state_duration", duration, "s")
-    per_state = [
-        state_extremes(
-            r.extras,
-            lower=r.extras.get("extremes.stop_lower", -np.inf),
-            upper=r.extras.get("extremes.stop_upper", np.inf),
-            duration=d,
-        )
-        if r.operating
-        else None
-        for r in results
-    ]
+    per_state = [state_extremes(r.extras, duration=d) if r.operating else None for r in results]
     reporting = [i for i, e in enumerate(per_state) if e is not None]
     if not reporting:
         return None
@@ -190,6 +266,11 @@ def climate_extremes(
         "largest_heave": max(
             max(per_state[i]["largest_upper"], -per_state[i]["largest_lower"]) for i in reporting
         ),
+        "largest_impact_speed": max(per_state[i]["largest_impact_speed"] for i in reporting),
+        "largest_impact_force": max(per_state[i]["largest_impact_force"] for i in reporting),
+        "end_stop_energy_per_year": sum(
+            float(q[i] * per_state[i]["end_stop_energy"] * SECONDS_PER_YEAR / d) for i in reporting
+        ),
         "top_states": [
             {
                 "index": i,
@@ -201,6 +282,9 @@ def climate_extremes(
                 "share": yearly[i] / total if total > 0 else 0.0,
                 "largest_upper": per_state[i]["largest_upper"],
                 "largest_lower": per_state[i]["largest_lower"],
+                "largest_impact_speed": per_state[i]["largest_impact_speed"],
+                "largest_impact_force": per_state[i]["largest_impact_force"],
+                "end_stop_energy_per_state": per_state[i]["end_stop_energy"],
             }
             for i in order
         ],
@@ -208,11 +292,14 @@ def climate_extremes(
 
 
 __all__ = [
+    "LAGUERRE_NODES",
+    "STOP_KEYS",
     "PeakTail",
     "climate_extremes",
     "fit_tail",
     "half_cycle_peaks",
     "peak_extras",
     "state_extremes",
+    "stop_extras",
     "tails_of",
 ]
