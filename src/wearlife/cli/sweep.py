@@ -157,7 +157,7 @@ def _declared(
 
 
 def _print_extremes(extremes: dict | None, period_kind: str) -> None:
-    """One line: expected end-stop contacts per year and the state that carries the most."""
+    """One line: expected end-stop contacts per year, the state that carries the most, impacts."""
     if extremes is None:
         return
     hours = extremes["state_duration"] / SECONDS_PER_HOUR
@@ -171,6 +171,12 @@ def _print_extremes(extremes: dict | None, period_kind: str) -> None:
         line += (
             f"; most from Hs {s['hs']:g} m {period_kind} {s['period']:g} s "
             f"({s['contacts_per_state']:.3g} per state, {s['share']:.0%})"
+        )
+    if extremes["largest_impact_force"] > 0:
+        line += (
+            f"; largest impact {extremes['largest_impact_force'] / 1e6:.3g} MN at "
+            f"{extremes['largest_impact_speed']:.2g} m/s, "
+            f"{extremes['end_stop_energy_per_year'] / 1e6:.3g} MJ per year in the stops"
         )
     console.print(escape(line), highlight=False)
 
