@@ -6,7 +6,9 @@
 * the largest of N Weibull peaks: its closed-form quantiles against sampled maxima;
 * one impact on a stop: the undamped spring's peak force v sqrt(m k) and no loss, the linear
   law's closed-form restitution, Hunt & Crossley's e ~ 1 - 2/3 c v for small c v;
-* the expected end-stop energy (Gauss-Laguerre) against a direct quadrature over the tail;
+* the expected end-stop energy (Gauss-Laguerre) against a direct quadrature over Rice's
+  Rayleigh impact speeds;
+* the fit censored at a stop recovers the tail of peaks the stop caps;
 * the climate's contacts per year are the closed-form sum q_i n_i (1 yr / D);
 * (slow) a WEC state whose stops are close enough for contacts to be frequent: the contacts
   of a 3 h state estimated from 1500 s records agree with those counted in a direct
@@ -32,6 +34,7 @@ from wearlife.reliability.extremes import (
     climate_extremes,
     fit_tail,
     half_cycle_peaks,
+    impacts,
     peak_extras,
     state_extremes,
     stop_extras,
@@ -124,27 +127,37 @@ def test_impact_restitution_matches_the_closed_forms():
     assert e == pytest.approx(1.0 - 2.0 / 3.0 * 0.01 * SPEEDS, rel=2e-3)
 
 
-def test_expected_end_stop_energy_is_the_integral_over_the_tail():
-    tail = PeakTail(rate=0.1, scale=1.4, shape=1.8)
+def test_expected_end_stop_energy_is_the_integral_over_rayleigh_impact_speeds():
     stops = EndStops(lower=-3.0, upper=3.0, stiffness=4e7, damping=0.5, law="hunt_crossley")
-    speed, force, energy = tail.impacts(3.0, 10_800.0, stops, MASS)
-    # direct quadrature of nu D int_a^inf E(omega sqrt(y^2 - a^2)) f(y) dy
-    y = np.linspace(3.0, 12.0, 4001)
-    density = (1.8 / 1.4) * (y / 1.4) ** 0.8 * np.exp(-((y / 1.4) ** 1.8))
-    v = 2 * np.pi * 0.1 * np.sqrt(y**2 - 9.0)
-    expected = 0.1 * 10_800.0 * np.trapezoid(single_impact(stops, MASS, v)[1] * density, y)
-    assert energy == pytest.approx(expected, rel=1e-3)
-    y_mp = tail.most_probable_largest(10_800.0)
-    assert speed == pytest.approx(2 * np.pi * 0.1 * np.sqrt(y_mp**2 - 9.0), rel=1e-12)
+    sv, n = 0.8, 40.0
+    speed, force, energy = impacts(n, sv, stops, MASS)
+    # direct quadrature of n int E(v) v / sv^2 exp(-v^2 / 2 sv^2) dv
+    v = np.linspace(0.0, 8.0 * sv, 4001)
+    density = v / sv**2 * np.exp(-(v**2) / (2 * sv**2))
+    assert energy == pytest.approx(
+        n * np.trapezoid(single_impact(stops, MASS, v)[1] * density, v), rel=1e-3
+    )
+    assert speed == pytest.approx(sv * np.sqrt(2 * np.log(n)), rel=1e-12)
     assert force == pytest.approx(single_impact(stops, MASS, speed)[0][0], rel=1e-12)
-    # a stop beyond the most probable largest peak: no largest impact, some energy
-    assert tail.impacts(6.0, 10_800.0, stops, MASS)[:2] == (0.0, 0.0)
+    # one contact or fewer: no most probable largest impact, the energy still expected
+    speed, force, energy = impacts(0.5, sv, stops, MASS)
+    assert (speed, force) == (0.0, 0.0) and energy > 0.0
+
+
+def test_censored_fit_recovers_the_tail_of_capped_peaks():
+    peaks = np.random.default_rng(4).rayleigh(1.0, 5000)
+    capped = np.minimum(peaks, 2.5)  # a stop at 2.5 sigma caps 4 % of the peaks
+    free = fit_tail(peaks, 1000.0)
+    censored = fit_tail(capped, 1000.0, limit=2.5)
+    naive = fit_tail(capped, 1000.0)
+    assert censored.exceedances(2.5, 1e5) == pytest.approx(free.exceedances(2.5, 1e5), rel=0.1)
+    assert naive.exceedances(2.5, 1e5) < 0.8 * free.exceedances(2.5, 1e5)
 
 
 def test_contacts_per_year_are_the_probability_weighted_sum():
     tail = {"rate": 0.1, "scale": 1.4, "shape": 2.0}
     stops = EndStops(lower=-2.0, upper=2.0, stiffness=4e7, damping=0.5, law="hunt_crossley")
-    extras = {"extremes.mean": 0.0, **stop_extras(stops, MASS)}
+    extras = {"extremes.mean": 0.0, **stop_extras(stops, MASS, 0.7)}
     for side in ("upper", "lower"):
         extras.update({f"extremes.{side}_{k}": v for k, v in tail.items()})
     state = StateResult(
@@ -163,12 +176,12 @@ def test_contacts_per_year_are_the_probability_weighted_sum():
     assert out["top_states"][0]["index"] == 1 and out["top_states"][0]["share"] == 1.0
     mp = 1.4 * np.log(0.1 * 10_800.0) ** 0.5
     assert out["largest_heave"] == pytest.approx(mp, rel=1e-12)
-    speed, force, energy = PeakTail(**tail).impacts(2.0, 10_800.0, stops, MASS)
+    speed, force, energy = impacts(per_state, 0.7, stops, MASS)
     assert out["largest_impact_speed"] == speed
     assert out["largest_impact_force"] == pytest.approx(force, rel=1e-12)
-    assert out["top_states"][0]["end_stop_energy_per_state"] == pytest.approx(2 * energy)
+    assert out["top_states"][0]["end_stop_energy_per_state"] == pytest.approx(energy)
     assert out["end_stop_energy_per_year"] == pytest.approx(
-        0.6 * 2 * energy * SECONDS_PER_YEAR / 10_800
+        0.6 * energy * SECONDS_PER_YEAR / 10_800
     )
     assert climate_extremes(d, [NOT_OPERATING, NOT_OPERATING], 10_800.0) is None
 

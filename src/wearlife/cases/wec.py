@@ -279,8 +279,8 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecCase) -> StateResult:
     extras also hold the end-stop contacts of the whole record
     (:func:`wearlife.wec.large_motion.end_stop_contacts`: count, largest peak force and
     impact speed, energy dissipated in the stops), as ``wearlife run``'s ``end_stops``, and the
-    Weibull tails of the heave's peaks with the stops and the impacting mass M + A_inf
-    (``extremes.*``, :mod:`wearlife.reliability.extremes`).
+    Weibull tails of the heave's peaks with the stops, the impacting mass M + A_inf and the
+    velocity std (``extremes.*``, :mod:`wearlife.reliability.extremes`).
     """
     sea_cfg = sea_state_for(cfg, sea_state, seed)
     try:
@@ -315,17 +315,17 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecCase) -> StateResult:
 def _peak_extras(
     sim: WecResult, sea_cfg: SeaStateSection, stops: EndStops, mass: float
 ) -> dict[str, float]:
-    """Peak tails of the heave over the statistics window, the stops and the impacting mass.
+    """Peak tails of the heave over the statistics window, the stops, impacting mass, sigma_v.
 
     :func:`wearlife.reliability.extremes.peak_extras`: the extremes of the state over its real
     duration (``[long_term] state_duration``) follow from them after the sweep.
     """
     window = _window(sea_cfg, sim.time)
     sel = select_window(sim.time, window)
-    tails = peak_extras(sim.position[sel], window[1] - window[0])
+    tails = peak_extras(sim.position[sel], window[1] - window[0], (stops.lower, stops.upper))
     if not tails:
         return {}
-    return {**tails, **stop_extras(stops, mass)}
+    return {**tails, **stop_extras(stops, mass, float(np.std(sim.velocity[sel])))}
 
 
 def run(loaded: LoadedCase) -> CaseResult:

@@ -23,22 +23,24 @@ has :math:`N = \\nu D` peaks on each side, so
 
 Over a climate of states of probability :math:`q_i`, each lasting :math:`D`, the expected
 contacts per year are :math:`\\sum_i q_i\\,n_i\\,(1\\,\\mathrm{yr}/D)` with :math:`n_i` the
-expected contacts of state :math:`i` in :math:`D`. The tail is fitted to the free motion's
-peaks; where the stops engage they cap the motion, so the largest excursion is that of the
-motion without stops (a bound of the stroke the stops must absorb), and the contacts are
-those of the peaks that reach a stop.
+expected contacts of state :math:`i` in :math:`D`. Where a record's peaks reach a stop it caps
+them: the tail is fitted to the peaks short of the stops, the capped ones kept in the ranks
+(right-censored observations), so that it is the tail of the motion without stops; the
+largest excursion is that of the free motion (a bound of the stroke the stops must absorb),
+and the contacts are those of the peaks that reach a stop.
 
-Impacts: a half cycle of amplitude :math:`y` about the mean passes a stop at distance
-:math:`a` at the speed :math:`v(y) = \\omega\\sqrt{y^2 - a^2}` of a harmonic oscillation,
-:math:`\\omega = 2\\pi\\nu` (one peak a side per cycle), and the stop takes it as a single
-impact of the body's M + A_inf (:func:`wearlife.dynamics.end_stops.single_impact`: peak
-force :math:`F(v)`, dissipated energy :math:`E(v)`). Per state of duration :math:`D`:
+Impacts: the speed at which a stationary Gaussian motion crosses any level is Rayleigh
+distributed with the velocity's standard deviation :math:`\\sigma_v`,
+:math:`p(v) = (v/\\sigma_v^2)\\,e^{-v^2/2\\sigma_v^2}` (Rice, "Mathematical analysis of random
+noise", Bell Syst. Tech. J. 24, 1945), and the stop takes each contact as a single
+impact of the body's M + A_inf (:func:`wearlife.dynamics.end_stops.single_impact`: peak force
+:math:`F(v)`, dissipated energy :math:`E(v)`). For the :math:`n` expected contacts of a state:
 
-* the largest impact is that of the most probable largest peak, :math:`F(v(y_{mp}))`
-  (0 when :math:`y_{mp} \\le a`);
+* the most probable largest impact speed is :math:`\\sigma_v\\sqrt{2\\ln n}` (none for
+  :math:`n \\le 1`), with its force :math:`F`;
 * the expected energy the stops dissipate is
-  :math:`\\nu D \\int_a^\\infty E(v(y))\\,f(y)\\,dy = \\nu D\\,e^{-(a/\\lambda)^k}
-  \\int_0^\\infty E(v(y(z)))\\,e^{-z}\\,dz` with :math:`(y/\\lambda)^k = (a/\\lambda)^k + z`,
+  :math:`n \\int_0^\\infty E(v)\\,p(v)\\,dv
+  = n \\int_0^\\infty E(\\sigma_v\\sqrt{2z})\\,e^{-z}\\,dz`,
   by Gauss-Laguerre quadrature (:data:`LAGUERRE_NODES` nodes).
 """
 
@@ -95,27 +97,6 @@ class PeakTail:
         z = float(np.log(self.rate * duration) - np.log(-np.log(probability)))
         return self.scale * max(z, 0.0) ** (1.0 / self.shape)
 
-    def impacts(
-        self, level: float, duration: float, stops: EndStops, mass: float
-    ) -> tuple[float, float, float]:
-        """Impacts on a stop ``level`` [m] from the mean in ``duration`` [s] (module docstring).
-
-        ``(speed, force, energy)``: impact speed [m/s] and peak force [N] of the most probable
-        largest peak, expected energy dissipated in the stop [J]; ``mass`` [kg] the impacting
-        mass.
-        """
-        a = max(level, 0.0)
-        omega = 2.0 * np.pi * self.rate
-        k, lam = self.shape, self.scale
-        z, w = np.polynomial.laguerre.laggauss(LAGUERRE_NODES)
-        y = np.concatenate(
-            [[self.most_probable_largest(duration)], ((a / lam) ** k + z) ** (1.0 / k) * lam]
-        )
-        speed = omega * np.sqrt(np.maximum(y**2 - a**2, 0.0))
-        force, energy = single_impact(stops, mass, speed)
-        expected = self.exceedances(a, duration) * float(np.sum(w * energy[1:]))
-        return float(speed[0]), float(force[0]), expected
-
 
 def half_cycle_peaks(x: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
     """Largest excursion above and below the mean of each complete half cycle of ``x``.
@@ -135,8 +116,11 @@ def half_cycle_peaks(x: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
     return upper, lower, m
 
 
-def fit_tail(peaks: np.ndarray, record_length: float) -> PeakTail:
+def fit_tail(peaks: np.ndarray, record_length: float, limit: float = np.inf) -> PeakTail:
     """Weibull tail fitted to the upper half of ``peaks`` of a record (module docstring).
+
+    Peaks at or beyond ``limit`` (a stop, from the mean) are censored: they keep their ranks
+    in the plotting positions and are left out of the fit.
 
     Raises
     ------
@@ -153,22 +137,26 @@ def fit_tail(peaks: np.ndarray, record_length: float) -> PeakTail:
     p = (n - np.arange(1, n + 1) + 0.5) / n
     tail = slice(n // 2, n)
     yy, pp = y[tail], p[tail]
-    keep = yy > 0.0
+    keep = (yy > 0.0) & (yy < limit)
     shape, intercept = np.polyfit(np.log(yy[keep]), np.log(-np.log(pp[keep])), 1)
     return PeakTail(rate=n / t, scale=float(np.exp(-intercept / shape)), shape=float(shape))
 
 
-def peak_extras(x: np.ndarray, record_length: float) -> dict[str, float]:
+def peak_extras(
+    x: np.ndarray, record_length: float, stops: tuple[float, float] = (-np.inf, np.inf)
+) -> dict[str, float]:
     """``extremes.*`` floats of a state's record: the mean and both sides' tails.
 
+    ``stops``: the (lower, upper) positions that cap the peaks (:func:`fit_tail`'s limits).
     Empty when a side has fewer than :data:`MIN_PEAKS` peaks (a record too short for a tail).
     """
     upper, lower, m = half_cycle_peaks(x)
     if min(upper.size, lower.size) < MIN_PEAKS:
         return {}
     out = {"extremes.mean": m}
+    limits = {"upper": stops[1] - m, "lower": m - stops[0]}
     for side, peaks in (("upper", upper), ("lower", lower)):
-        tail = fit_tail(peaks, record_length)
+        tail = fit_tail(peaks, record_length, limits[side])
         out[f"extremes.{side}_rate"] = tail.rate
         out[f"extremes.{side}_scale"] = tail.scale
         out[f"extremes.{side}_shape"] = tail.shape
@@ -190,13 +178,30 @@ def tails_of(extras: dict[str, float]) -> tuple[float, PeakTail, PeakTail] | Non
     return extras["extremes.mean"], upper, lower
 
 
-def stop_extras(stops: EndStops, mass: float) -> dict[str, float]:
-    """``extremes.stop_*`` and ``extremes.impact_mass`` extras of a state's stops and body."""
+def impacts(
+    contacts: float, velocity_std: float, stops: EndStops, mass: float
+) -> tuple[float, float, float]:
+    """Impacts of ``contacts`` expected stop contacts of a motion of ``velocity_std`` [m/s].
+
+    ``(speed, force, energy)``: the most probable largest impact speed [m/s] (0 for one
+    contact or fewer) and its peak force [N], and the expected energy dissipated in the stops
+    [J] (module docstring); ``mass`` [kg] is the impacting mass.
+    """
+    sv = check_positive("velocity_std", velocity_std, "m/s")
+    z, w = np.polynomial.laguerre.laggauss(LAGUERRE_NODES)
+    largest = sv * float(np.sqrt(2.0 * np.log(contacts))) if contacts > 1.0 else 0.0
+    force, energy = single_impact(stops, mass, np.concatenate([[largest], sv * np.sqrt(2 * z)]))
+    return largest, float(force[0]), contacts * float(np.sum(w * energy[1:]))
+
+
+def stop_extras(stops: EndStops, mass: float, velocity_std: float) -> dict[str, float]:
+    """``extremes.*`` extras of a state's stops, impacting mass [kg] and velocity std [m/s]."""
     lower, upper, k, c, n, law = stops.kernel_args()
     values = dict(zip(STOP_KEYS, (lower, upper, k, c, n, float(law)), strict=True))
     return {
         **{f"extremes.stop_{key}": v for key, v in values.items()},
         "extremes.impact_mass": mass,
+        "extremes.velocity_std": velocity_std,
     }
 
 
@@ -218,27 +223,28 @@ def state_extremes(extras: dict[str, float], *, duration: float) -> dict[str, fl
 
     ``contacts``: expected peaks beyond either stop; ``largest_upper`` / ``largest_lower``:
     most probable largest position above / below [m, positions, lower < 0 < upper];
-    ``largest_impact_speed`` [m/s] and ``largest_impact_force`` [N]: the larger of the two
-    stops' impacts of the most probable largest peak; ``end_stop_energy``: expected energy
-    dissipated in both stops [J] (module docstring). None when the state has no peak tails.
+    ``largest_impact_speed`` [m/s] and ``largest_impact_force`` [N] of the most probable
+    largest impact, ``end_stop_energy``: expected energy dissipated in both stops [J]
+    (:func:`impacts`). None when the state has no peak tails.
     """
     tails = tails_of(extras)
     if tails is None:
         return None
     m, up, low = tails
-    stops, mass = _stops_of(extras), extras["extremes.impact_mass"]
-    hits = [
-        up.impacts(stops.upper - m, duration, stops, mass),
-        low.impacts(m - stops.lower, duration, stops, mass),
-    ]
+    stops = _stops_of(extras)
+    contacts = up.exceedances(stops.upper - m, duration) + low.exceedances(
+        m - stops.lower, duration
+    )
+    speed, force, energy = impacts(
+        contacts, extras["extremes.velocity_std"], stops, extras["extremes.impact_mass"]
+    )
     return {
-        "contacts": up.exceedances(stops.upper - m, duration)
-        + low.exceedances(m - stops.lower, duration),
+        "contacts": contacts,
         "largest_upper": m + up.most_probable_largest(duration),
         "largest_lower": m - low.most_probable_largest(duration),
-        "largest_impact_speed": max(h[0] for h in hits),
-        "largest_impact_force": max(h[1] for h in hits),
-        "end_stop_energy": sum(h[2] for h in hits),
+        "largest_impact_speed": speed,
+        "largest_impact_force": force,
+        "end_stop_energy": energy,
     }
 
 
@@ -298,6 +304,7 @@ __all__ = [
     "climate_extremes",
     "fit_tail",
     "half_cycle_peaks",
+    "impacts",
     "peak_extras",
     "state_extremes",
     "stop_extras",
