@@ -10,9 +10,9 @@
   Rayleigh impact speeds;
 * the fit censored at a stop recovers the tail of peaks the stop caps;
 * the climate's contacts per year are the closed-form sum q_i n_i (1 yr / D);
-* (slow) a WEC state whose stops are close enough for contacts to be frequent: the contacts
-  of a 3 h state estimated from 1500 s records agree with those counted in a direct
-  11 000 s simulation;
+* (slow) a WEC state whose stops are close enough for contacts to be frequent: the contacts,
+  end-stop energy and largest impact force of a 3 h state estimated from 1500 s records
+  agree with those of a direct 11 000 s simulation;
 * (slow) the top operating row of the climate (Hs 4.75 m): the largest heave of a 3 h state
   from 1500 s records against the maxima of direct 11 000 s simulations.
 """
@@ -188,7 +188,7 @@ def test_contacts_per_year_are_the_probability_weighted_sum():
 
 LEVEL = 2.0  # m: stops this close give tens of contacts in a 3 h Hs 3.25 m state
 DIRECT = 11_000.0  # s: 3 h of statistics after the 200 s start
-TOLERANCE = 0.12
+TOLERANCE = 0.15  # the Weibull tail of 1200 s of peaks over-predicts the 3 h largest heave
 
 
 def _config(duration, level=None):
@@ -201,48 +201,49 @@ def _config(duration, level=None):
     return swept_config(cfg, cfg.long_term.random_spacing)
 
 
-def _extremes(sea, seeds, level=None):
-    """Statistics of 3 records of 1500 s and the extras of direct 3 h runs of ``seeds``."""
+def _runs(sea, direct_seeds, level=None):
+    """Extras of 3 records of 1500 s (seeds 0-2) and of direct 3 h runs of ``direct_seeds``."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        estimates = [
-            state_extremes(
-                state_model(sea, seed, _config(1500.0, level)).extras, duration=DIRECT - 200.0
-            )
-            for seed in range(3)
-        ]
-        direct = [state_model(sea, seed, _config(DIRECT, level)).extras for seed in seeds]
-    return estimates, direct
+        records = [state_model(sea, seed, _config(1500.0, level)).extras for seed in range(3)]
+        direct = [state_model(sea, seed, _config(DIRECT, level)).extras for seed in direct_seeds]
+    return records, direct
 
 
 @pytest.mark.slow
 def test_contacts_per_3_hours_from_1500_s_records_match_a_direct_3_hour_run():
-    estimates, (direct,) = _extremes(SeaState(hs=3.25, period=11.5, period_kind="Tp"), [99], LEVEL)
+    records, (direct,) = _runs(SeaState(hs=3.25, period=11.5, period_kind="Tp"), [99], LEVEL)
+    estimates = [state_extremes(r, duration=DIRECT - 200.0) for r in records]
     counted = direct["end_stop_contacts"]
     assert counted > 50  # frequent enough to count
     mean = np.mean([e["contacts"] for e in estimates])
     assert mean == pytest.approx(counted, rel=0.25)
+    # impacts from Rice's impact speeds: the stops' energy and the largest impact of the run
+    energy = np.mean([e["end_stop_energy"] for e in estimates])
+    assert energy == pytest.approx(direct["end_stop_dissipated_energy"], rel=0.25)
+    force = np.mean([e["largest_impact_force"] for e in estimates])
+    assert force == pytest.approx(direct["end_stop_peak_force"], rel=0.25)
+
+
+def median_largest(extras, duration):
+    """Median of the largest |heave - mean| in ``duration`` from both sides' tails [m].
+
+    P(max <= y) = exp(-(N_upper(y) + N_lower(y))) = 1/2, N the expected peaks beyond y.
+    """
+    levels = np.linspace(2.0, 8.0, 6001)
+    m = extras["extremes.mean"]
+    upper, lower = (
+        PeakTail(**{k: extras[f"extremes.{side}_{k}"] for k in ("rate", "scale", "shape")})
+        for side in ("upper", "lower")
+    )
+    n = upper.exceedances(levels - m, duration) + lower.exceedances(levels + m, duration)
+    return float(np.interp(np.log(2.0), n[::-1], levels[::-1]))
 
 
 @pytest.mark.slow
-def test_largest_heave_of_the_top_row_from_1500_s_records_matches_direct_3_hour_runs():
+def test_largest_heave_of_the_top_row_from_1500_s_records_bounds_direct_3_hour_runs():
     sea = SeaState(hs=4.75, period=10.5, period_kind="Tp")  # the row's most probable state
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        records = [state_model(sea, seed, _config(1500.0)).extras for seed in range(3)]
-        direct = [state_model(sea, seed, _config(DIRECT)).extras for seed in (99, 100, 101, 102)]
-    duration = DIRECT - 200.0
-    # the median of the 3 h maximum of |heave|, both sides' tails together:
-    # P(max <= y) = P_upper(y) P_lower(y) = 1/2
-    levels = np.linspace(3.0, 6.0, 3001)
-    medians = []
-    for extras in records:
-        m = extras["extremes.mean"]
-        tails = [
-            PeakTail(**{k: extras[f"extremes.{side}_{k}"] for k in ("rate", "scale", "shape")})
-            for side in ("upper", "lower")
-        ]
-        n = tails[0].exceedances(levels - m, duration) + tails[1].exceedances(levels + m, duration)
-        medians.append(np.interp(np.log(2.0), n[::-1], levels[::-1]))
+    records, direct = _runs(sea, [99, 100, 101, 102])
+    statistics = np.mean([median_largest(r, DIRECT - 200.0) for r in records])
     counted = np.median([d["position_max_abs"] for d in direct])
-    assert np.mean(medians) == pytest.approx(counted, rel=TOLERANCE)
+    assert counted <= statistics <= (1.0 + TOLERANCE) * counted
