@@ -73,7 +73,8 @@ class LongTermSection(Model):
     state_duration: PositiveFloat = Field(
         10800.0,
         description="duration of a sea state, over which its extremes (end-stop contacts, "
-        "largest heave) are estimated from the peaks of its records [s]",
+        "largest heave and impact, end-stop energy) are estimated from the peaks of its "
+        "records [s]",
     )
     seed: int = Field(
         12345, ge=0, description="base seed; each state's seed derives from it and its index [-]"
