@@ -230,13 +230,15 @@ def median_largest(extras, duration):
 
     P(max <= y) = exp(-(N_upper(y) + N_lower(y))) = 1/2, N the expected peaks beyond y.
     """
-    levels = np.linspace(2.0, 8.0, 6001)
+    levels = np.linspace(2.0, 8.0, 1201)
     m = extras["extremes.mean"]
     upper, lower = (
         PeakTail(**{k: extras[f"extremes.{side}_{k}"] for k in ("rate", "scale", "shape")})
         for side in ("upper", "lower")
     )
-    n = upper.exceedances(levels - m, duration) + lower.exceedances(levels + m, duration)
+    n = np.array(
+        [upper.exceedances(y - m, duration) + lower.exceedances(y + m, duration) for y in levels]
+    )
     return float(np.interp(np.log(2.0), n[::-1], levels[::-1]))
 
 
@@ -246,4 +248,5 @@ def test_largest_heave_of_the_top_row_from_1500_s_records_bounds_direct_3_hour_r
     records, direct = _runs(sea, [99, 100, 101, 102])
     statistics = np.mean([median_largest(r, DIRECT - 200.0) for r in records])
     counted = np.median([d["position_max_abs"] for d in direct])
+    print(f"median 3 h largest heave: statistics {statistics:.3f} m, direct {counted:.3f} m")
     assert counted <= statistics <= (1.0 + TOLERANCE) * counted
