@@ -248,5 +248,4 @@ def test_largest_heave_of_the_top_row_from_1500_s_records_bounds_direct_3_hour_r
     records, direct = _runs(sea, [99, 100, 101, 102])
     statistics = np.mean([median_largest(r, DIRECT - 200.0) for r in records])
     counted = np.median([d["position_max_abs"] for d in direct])
-    print(f"median 3 h largest heave: statistics {statistics:.3f} m, direct {counted:.3f} m")
     assert counted <= statistics <= (1.0 + TOLERANCE) * counted
