@@ -92,6 +92,12 @@ def test_too_few_peaks_is_an_input_error_and_a_short_record_has_no_tails():
         fit_tail(np.ones(5), 10.0)
     t = np.arange(0.0, 30.0, 0.1)
     assert peak_extras(np.sin(t), 30.0) == {}  # 4-5 half cycles a side
+    # a motion the stops bound: every peak at the stop, nothing left to fit
+    t = np.arange(0.0, 300.0, 0.1)
+    with pytest.raises(InputError, match="short of the stop"):
+        fit_tail(np.ones(40), 300.0, limit=0.9)
+    assert peak_extras(np.sin(t), 300.0, (-0.9, 0.9)) == {}
+    assert peak_extras(np.sin(t) * (1.0 + 0.3 * np.sin(0.05 * t)), 300.0) != {}
 
 
 def test_largest_peak_quantiles_match_sampled_maxima():

@@ -59,6 +59,9 @@ from wearlife.waves.scatter import ScatterDiagram
 #: Fewest peaks of one side whose tail is fitted.
 MIN_PEAKS = 10
 
+#: Fewest peaks of the upper half short of the stop (not censored) in a fit.
+MIN_FREE = 5
+
 #: Gauss-Laguerre nodes of the expected end-stop energy (module docstring).
 LAGUERRE_NODES = 16
 
@@ -138,6 +141,12 @@ def fit_tail(peaks: np.ndarray, record_length: float, limit: float = np.inf) -> 
     tail = slice(n // 2, n)
     yy, pp = y[tail], p[tail]
     keep = (yy > 0.0) & (yy < limit)
+    if np.count_nonzero(keep) < MIN_FREE:
+        raise InputError(
+            "peaks",
+            int(np.count_nonzero(keep)),
+            f"need at least {MIN_FREE} peaks of the upper half short of the stop to fit the tail",
+        )
     shape, intercept = np.polyfit(np.log(yy[keep]), np.log(-np.log(pp[keep])), 1)
     return PeakTail(rate=n / t, scale=float(np.exp(-intercept / shape)), shape=float(shape))
 
@@ -148,13 +157,19 @@ def peak_extras(
     """``extremes.*`` floats of a state's record: the mean and both sides' tails.
 
     ``stops``: the (lower, upper) positions that cap the peaks (:func:`fit_tail`'s limits).
-    Empty when a side has fewer than :data:`MIN_PEAKS` peaks (a record too short for a tail).
+    Empty when a side has fewer than :data:`MIN_PEAKS` peaks (a record too short for a tail)
+    or fewer than :data:`MIN_FREE` of its upper half short of the stop (a record whose motion
+    the stops bound).
     """
     upper, lower, m = half_cycle_peaks(x)
     if min(upper.size, lower.size) < MIN_PEAKS:
         return {}
-    out = {"extremes.mean": m}
     limits = {"upper": stops[1] - m, "lower": m - stops[0]}
+    for side, peaks in (("upper", upper), ("lower", lower)):
+        half = np.sort(peaks)[peaks.size // 2 :]
+        if np.count_nonzero(half < limits[side]) < MIN_FREE:
+            return {}
+    out = {"extremes.mean": m}
     for side, peaks in (("upper", upper), ("lower", lower)):
         tail = fit_tail(peaks, record_length, limits[side])
         out[f"extremes.{side}_rate"] = tail.rate
@@ -299,6 +314,8 @@ def climate_extremes(
 
 __all__ = [
     "LAGUERRE_NODES",
+    "MIN_FREE",
+    "MIN_PEAKS",
     "STOP_KEYS",
     "PeakTail",
     "climate_extremes",
