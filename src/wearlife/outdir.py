@@ -11,7 +11,7 @@
   wearlife wrote there before, all of them (an older wearlife folder without that table: the
   files wearlife names ``summary.json``, ``*.nc``, ``*.png``, ``scatter.csv``,
   ``states/*.json``; a folder wearlife did not write: nothing but the files it writes), and
-  ``resume`` is refused unless the folder is a sweep of the same case kind;
+  ``resume`` is refused unless the folder is a sweep (or a design study) of the same case kind;
 * the manifest is trusted only as far as it names files wearlife writes *inside* the folder
   (:func:`check_manifest`: a plain name ``*.json``/``*.nc``/``*.png``/``*.csv`` or one in a
   plain sub-folder, no ``..``, no absolute path, no link out of the folder); a folder received
@@ -45,6 +45,8 @@ SUMMARY_FILE = "summary.json"
 #: ``wearlife_version`` or a sweep's states) may hold, cleared by ``overwrite``.
 LEGACY_PATTERNS = ("summary.json", "*.nc", "*.png", "scatter.csv", "states/*.json")
 _BOOKKEEPING = {LOCK_FILE}
+#: Commands whose folders hold per-state files that ``resume`` keeps (a sweep, a design study).
+RESUMABLE = ("sweep", "study")
 #: A file name wearlife writes (datasets, figures, summaries, state records, the scatter).
 _FILE_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]*\.(json|nc|png|csv)")
 #: A sub-folder name wearlife writes (a sweep's ``states``).
@@ -232,7 +234,8 @@ def claim_output(
         Accept a non-empty folder; :meth:`OutputFolder.replace_contents` then removes the files
         an earlier command wrote.
     resume : bool
-        Accept a folder holding a sweep of the same case kind (only ``command="sweep"``).
+        Accept a folder holding a sweep (a study) of the same case kind (``command`` in
+        :data:`RESUMABLE`).
     folders : tuple of str
         Sub-folders whose ``*.json`` files the command writes itself (a sweep's ``states``);
         they are kept when the command fails.
@@ -355,18 +358,18 @@ def _check_contents(
 ) -> None:
     entries = [p for p in out.iterdir() if p.name not in _BOOKKEEPING and not _is_temporary(p)]
     if resume:
-        if command != "sweep":
-            raise InputError("--resume", str(out), "only a sweep can resume")
+        if command not in RESUMABLE:
+            raise InputError("--resume", str(out), "only a sweep or a study can resume")
         if manifest is not None:
-            if manifest.get("command") != "sweep" or manifest.get("kind") != kind:
+            if manifest.get("command") != command or manifest.get("kind") != kind:
                 raise InputError(
                     "--resume",
                     str(out),
                     f"the folder holds a {manifest.get('kind')} {manifest.get('command')}, "
-                    f"not a sweep of a {kind} case",
+                    f"not a {command} of a {kind} case",
                 )
         elif entries and not (out / "scatter.csv").is_file():
-            raise InputError("--resume", str(out), "the folder holds no sweep to resume")
+            raise InputError("--resume", str(out), f"the folder holds no {command} to resume")
         return
     if entries and not overwrite:
         raise InputError("--output", str(out), "folder is not empty; pass --overwrite to replace")

@@ -235,6 +235,28 @@ def _window(sea_cfg: SeaStateSection, t: np.ndarray) -> tuple[float, float]:
     return sea_cfg.stats_window or (float(t[0]), float(t[-1]))
 
 
+def _window_ends(sel: np.ndarray) -> tuple[int, int]:
+    """First and last sample index of a statistics-window mask."""
+    return int(np.argmax(sel)), int(len(sel) - 1 - np.argmax(sel[::-1]))
+
+
+def mean_powers(sea_cfg: SeaStateSection, sim: WecResult) -> dict[str, float]:
+    """Mean absorbed and generator power [W] over the statistics window.
+
+    The energy balance of the run (:meth:`wearlife.wec.model.WecResult.energy_balance`) over
+    the window divided by its span, as ``wearlife run``'s ``energy`` table.
+    """
+    t = sim.time
+    window = _window(sea_cfg, t)
+    i0, i1 = _window_ends((t >= window[0]) & (t <= window[1]))
+    budget = sim.energy_balance(i0, i1)
+    span = float(t[i1] - t[i0])
+    return {
+        "absorbed_mean_power": budget["input"] / span,
+        "generator_mean_power": budget["generator"] / span,
+    }
+
+
 def analyse_wear(cfg: WecCase, sea_cfg: SeaStateSection, sim: WecResult) -> MotionWearAnalysis:
     """Sliding, contact pressure p(t) = N(t)/A (or the given p), wear and life of a run."""
     return analyse_motion(
@@ -275,7 +297,8 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecCase) -> StateResult:
     :math:`K p v` (Yang, Hals & Moan eq. 21) and the mean sealed pressure
     (:func:`mean_sealed_pressure`) of
     the statistics window, exactly as ``wearlife run`` computes them for that sea state, with
-    the state's ``[control]`` settings in the extras (``control.*``). With ``[end_stops]`` the
+    the state's ``[control]`` settings in the extras (``control.*``) and the mean absorbed and
+    generator power (:func:`mean_powers`). With ``[end_stops]`` the
     extras also hold the end-stop contacts of the whole record
     (:func:`wearlife.wec.large_motion.end_stop_contacts`: count, largest peak force and
     impact speed, energy dissipated in the stops), as ``wearlife run``'s ``end_stops``, and the
@@ -301,6 +324,7 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecCase) -> StateResult:
             np.mean(sim.clamped[select_window(sim.time, _window(sea_cfg, sim.time))])
         ),
         "fallback_steps": float(sim.fallback_steps),
+        **mean_powers(sea_cfg, sim),
         **({} if wec.model.control is None else wec.model.control.extras()),
         **end_stop_contacts(sim, stops),
         **({} if stops is None else _peak_extras(sim, sea_cfg, stops)),
@@ -339,7 +363,7 @@ def run(loaded: LoadedCase) -> CaseResult:
     eta = np.zeros_like(t) if sea is None else sea.elevation(t) * ramp_factor(t, sea_cfg.ramp)
     window = _window(sea_cfg, t)
     sel = (t >= window[0]) & (t <= window[1])
-    i0, i1 = int(np.argmax(sel)), int(len(sel) - 1 - np.argmax(sel[::-1]))
+    i0, i1 = _window_ends(sel)
     omega_s, wave_s = record_spectrum(t[sel], eta[sel])
     _, motion_s = record_spectrum(t[sel], sim.position[sel])
     peaks = {"wave": spectral_peak(omega_s, wave_s), "motion": spectral_peak(omega_s, motion_s)}

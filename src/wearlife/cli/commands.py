@@ -43,6 +43,10 @@ COMMANDS: dict[str, tuple[tuple[str, ...], str]] = {
         ("sweep",),
         "Probabilistic life from a finished sweep: MC and FORM P(T < t), R(t), life at target R.",
     ),
+    "study": (
+        ("study",),
+        "Run every design of the case's [study] over its climate; write the energy-life front.",
+    ),
     "wear": (
         ("wear",),
         "Sliding statistics, wear depth vs time and life from a motion record.",

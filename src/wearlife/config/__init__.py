@@ -20,6 +20,9 @@ from wearlife.config.inputs import input_files
 from wearlife.config.paths import case_file_path
 from wearlife.errors import InputError
 
+#: The table of a design study in a case file, not part of the case itself.
+STUDY_TABLE = "study"
+
 #: Case kind -> schema. A new case kind adds one entry here.
 SCHEMAS: dict[str, type[BaseModel]] = {
     record.KIND: record.RecordCase,
@@ -50,7 +53,12 @@ def case_inputs(loaded: LoadedCase) -> list[Path]:
 
 
 def parse_case(data: dict, path: Path) -> LoadedCase:
-    """Validate an already-parsed case table (see :func:`load_case`)."""
+    """Validate an already-parsed case table (see :func:`load_case`).
+
+    A ``[study]`` table (a design study, read by ``wearlife study``,
+    :mod:`wearlife.study.spec`) is not part of the case and is left out here.
+    """
+    data = {k: v for k, v in data.items() if k != STUDY_TABLE}
     meta = data.get("case")
     if not isinstance(meta, dict):
         raise InputError("case", meta, "missing table [case] with kind = " + _kinds())
@@ -70,6 +78,11 @@ def parse_case(data: dict, path: Path) -> LoadedCase:
 
 def load_case(path: str | Path) -> LoadedCase:
     """Read and validate a TOML case file."""
+    return parse_case(read_case_file(path), Path(path))
+
+
+def read_case_file(path: str | Path) -> dict:
+    """The tables of a TOML case file, not yet validated (InputError naming ``CASE``)."""
     path = Path(path)
     try:
         text = path.read_text(encoding="utf-8-sig")  # a UTF-8 byte-order mark is tolerated
@@ -83,11 +96,20 @@ def load_case(path: str | Path) -> LoadedCase:
         raise InputError("CASE", str(path), f"is not valid TOML ({exc})") from None
     except RecursionError:
         raise InputError("CASE", str(path), "is nested too deeply to be a case file") from None
-    return parse_case(data, path)
+    return data
 
 
 def _kinds() -> str:
     return ", ".join(repr(k) for k in SCHEMAS)
 
 
-__all__ = ["SCHEMAS", "CaseMeta", "LoadedCase", "Model", "load_case", "parse_case"]
+__all__ = [
+    "SCHEMAS",
+    "STUDY_TABLE",
+    "CaseMeta",
+    "LoadedCase",
+    "Model",
+    "load_case",
+    "parse_case",
+    "read_case_file",
+]

@@ -179,7 +179,7 @@ def state_task(
     )
 
 
-def _replicated(
+def replicated_indices(
     diagram: ScatterDiagram, results: list[StateResult], count: int | None
 ) -> list[int]:
     """Operating states ordered by their share of the wear, the ``count`` largest."""
@@ -237,7 +237,9 @@ def sweep_sea_states(
             **kw,
         )
         first = [StateResult.from_dict(records[t.key]["result"]) for t in tasks]
-        replicated = _replicated(diagram, first, replicated_states) if seeds_per_state > 1 else []
+        replicated = (
+            replicated_indices(diagram, first, replicated_states) if seeds_per_state > 1 else []
+        )
         extra = [
             (
                 i,

@@ -1,0 +1,312 @@
+"""``wearlife study``: load a study, check its cost, run its designs, write its outputs.
+
+Layout of a study folder::
+
+    <dir>/states/design_DDD_state_NNNNN.json   one per design and sea state, as each finishes
+    <dir>/scatter.csv                          the diagram of the case (the current design)
+    <dir>/study.csv                            one row per design: variables, metrics, flags
+    <dir>/study.nc                             the same, design x metric, variables as coords
+    <dir>/pareto.png                           the first two objectives, the front
+    <dir>/summary.json                         written last: its presence marks a finished study
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from wearlife.config import STUDY_TABLE, LoadedCase, case_inputs, parse_case, read_case_file
+from wearlife.config.guards import check_cost, estimate_cost
+from wearlife.errors import InputError
+from wearlife.outdir import claim_output
+from wearlife.plots import study as plots
+from wearlife.results import CaseResult, atomic_write_text
+from wearlife.study.designs import Design, study_designs
+from wearlife.study.evaluate import DesignStates, design_metrics, sweep_designs
+from wearlife.study.front import feasible, non_dominated
+from wearlife.study.spec import METRICS, StudySection, study_section
+from wearlife.sweep.registry import state_model_for
+from wearlife.sweep.states import SCATTER_FILE, STATES_DIR, diagram_for_case
+from wearlife.waves.scatter import ScatterDiagram, write_scatter
+
+CSV_FILE = "study.csv"
+
+
+@dataclass(frozen=True)
+class Study:
+    """A validated study: the case (current design), the ``[study]`` table, the designs."""
+
+    base: LoadedCase
+    spec: StudySection
+    designs: list[Design]
+
+
+def _check_sweepable(loaded: LoadedCase) -> None:
+    """The case runs in ``wearlife sweep`` and ``wearlife reliability`` (same refusals)."""
+    state_model_for(loaded.kind)
+    cfg = loaded.config
+    sea_kind = getattr(getattr(cfg, "sea_state", None), "kind", "irregular")
+    if sea_kind != "irregular":
+        raise InputError(
+            "sea_state.kind",
+            sea_kind,
+            "a study needs an irregular sea state (each state sets its Hs and period)",
+        )
+    if getattr(cfg, "wear", None) is None:
+        raise InputError("wear", None, "a study needs a [wear] table (the seal's wear and life)")
+    if getattr(cfg, "reliability", None) is None:
+        raise InputError("reliability", None, "a study needs a [reliability] table")
+
+
+def load_study(path: str | Path) -> Study:
+    """Read a case file with ``[study]``; validate the table and the case of every design."""
+    data = read_case_file(path)
+    spec = study_section(data.get(STUDY_TABLE))
+    case_data = {k: v for k, v in data.items() if k != STUDY_TABLE}
+    base = parse_case(case_data, Path(path))
+    _check_sweepable(base)
+    wanted = {*spec.objectives, *(c.metric for c in spec.parsed_constraints())}
+    if (
+        "failure_probability_service" in wanted
+        and base.config.reliability.service_interval_hours is None
+    ):
+        raise InputError(
+            "study.objectives",
+            "failure_probability_service",
+            "needs reliability.service_interval_hours in the case",
+        )
+    return Study(base=base, spec=spec, designs=study_designs(case_data, base, spec))
+
+
+def estimate_seconds(study: Study, diagrams: list[ScatterDiagram]) -> float | None:
+    """Estimated computing time of every design's states [s] (one worker); None: no model."""
+    total = 0.0
+    for d, diagram in zip(study.designs, diagrams, strict=True):
+        cost = estimate_cost(d.case.kind, d.case.config, runs=diagram.size, swept=True)
+        if cost is None:
+            return None
+        total += cost.seconds
+    return total
+
+
+@dataclass(frozen=True)
+class StudyOutcome:
+    """What :func:`run_study` computed, for the terminal."""
+
+    study: Study
+    metrics: dict[str, np.ndarray]
+    feasible: np.ndarray
+    front: np.ndarray
+    states: list[DesignStates]
+    summary: dict
+
+
+def _metric_arrays(rows: list[dict[str, float | None]]) -> dict[str, np.ndarray]:
+    return {
+        name: np.array([np.nan if r[name] is None else r[name] for r in rows], dtype=float)
+        for name in METRICS
+    }
+
+
+def _check_available(spec: StudySection, metrics: dict[str, np.ndarray]) -> None:
+    for name in {*spec.objectives, *(c.metric for c in spec.parsed_constraints())}:
+        if not np.all(np.isfinite(metrics[name])):
+            raise InputError(
+                "study.objectives",
+                name,
+                "this case gives no value of it (no end stops reporting contacts?); "
+                "leave it out of the objectives and constraints",
+            )
+
+
+def _best(spec: StudySection, metrics: dict[str, np.ndarray], ok: np.ndarray) -> int | None:
+    """The feasible design best in the first objective (None when none is feasible)."""
+    first = spec.objectives[0]
+    values = metrics[first] * (1.0 if METRICS[first].sense == "max" else -1.0)
+    candidates = np.flatnonzero(ok)
+    return None if candidates.size == 0 else int(candidates[np.argmax(values[candidates])])
+
+
+def _dataset(study: Study, metrics: dict, ok: np.ndarray, front: np.ndarray) -> xr.Dataset:
+    designs = study.designs
+    coords: dict = {"design": [d.index for d in designs]}
+    for key in study.spec.variables:
+        coords[key] = ("design", [d.values[key] for d in designs])
+    coords["current"] = ("design", np.array([d.current for d in designs], dtype=np.int8))
+    data = {
+        name: xr.Variable(
+            "design", metrics[name], attrs={"units": m.unit, "long_name": m.description}
+        )
+        for name, m in METRICS.items()
+    }
+    data["feasible"] = xr.Variable("design", ok.astype(np.int8))
+    data["non_dominated"] = xr.Variable("design", front.astype(np.int8))
+    attrs = {
+        "design_kind": study.spec.design,
+        "objectives": ", ".join(study.spec.objectives),
+        "constraints": "; ".join(study.spec.constraints),
+    }
+    return xr.Dataset(data, coords=coords, attrs=attrs)
+
+
+def _finite(value: float) -> float | None:
+    return float(value) if np.isfinite(value) else None
+
+
+def _number(value: float) -> str:
+    return repr(float(value)) if np.isfinite(value) else ""
+
+
+def _csv_text(study: Study, metrics: dict, ok: np.ndarray, front: np.ndarray) -> str:
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator="\n")
+    keys = list(study.spec.variables)
+    writer.writerow(["design", *keys, *METRICS, "feasible", "non_dominated", "current"])
+    for i, d in enumerate(study.designs):
+        values = [
+            "" if not np.isfinite(metrics[m][i]) else repr(float(metrics[m][i])) for m in METRICS
+        ]
+        writer.writerow(
+            [
+                d.index,
+                *(d.values[k] for k in keys),
+                *values,
+                int(ok[i]),
+                int(front[i]),
+                int(d.current),
+            ]
+        )
+    return out.getvalue()
+
+
+def _row(study: Study, metrics: dict, i: int) -> dict:
+    d = study.designs[i]
+    return {
+        "design": d.index,
+        "values": dict(d.values),
+        "current": d.current,
+        "metrics": {
+            m: None if not np.isfinite(metrics[m][i]) else float(metrics[m][i]) for m in METRICS
+        },
+    }
+
+
+def run_study(
+    study: Study,
+    output: Path,
+    *,
+    workers: int = 1,
+    scheduler: str | None = None,
+    resume: bool = False,
+    overwrite: bool = False,
+    progress: bool = True,
+    force: bool = False,
+    announce=None,
+) -> StudyOutcome:
+    """Run every design's states, compute the metrics, write the study folder.
+
+    ``announce(text)`` receives the cost estimate before any work.
+    """
+    start = time.perf_counter()
+    base = study.base
+    diagrams = [diagram_for_case(d.case.config.long_term, d.case.resolve) for d in study.designs]
+    states = sum(d.size for d in diagrams)
+    check_cost(base.kind, base.config, runs=states, concurrent=workers, force=force, swept=True)
+    estimate = estimate_seconds(study, diagrams)
+    if announce is not None:
+        at_once = 1 if scheduler is not None else workers
+        guess = "" if estimate is None else f", about {estimate / at_once / 60:.3g} min"
+        announce(
+            f"study: {len(study.designs)} designs x {diagrams[0].size} sea states = {states} "
+            f"states on {at_once if scheduler is None else 'the scheduler'}'s workers{guess}"
+        )
+    with claim_output(
+        output,
+        command="study",
+        kind=base.kind,
+        overwrite=overwrite,
+        resume=resume,
+        folders=(STATES_DIR,),
+        inputs=case_inputs(base),
+    ) as folder:
+        folder.replace_contents()
+        write_scatter(output / SCATTER_FILE, diagrams[0])
+        folder.record([output / SCATTER_FILE])
+        swept = sweep_designs(
+            study.designs,
+            diagrams,
+            output,
+            workers=workers,
+            scheduler=scheduler,
+            resume=resume,
+            progress=progress,
+        )
+        rows = [
+            design_metrics(d, diagram, s.results)
+            for d, diagram, s in zip(study.designs, diagrams, swept, strict=True)
+        ]
+        metrics = _metric_arrays(rows)
+        spec = study.spec
+        _check_available(spec, metrics)
+        ok = feasible(metrics, spec.parsed_constraints())
+        front = non_dominated(metrics, spec.objectives, ok)
+        best = _best(spec, metrics, ok)
+        current = next(i for i, d in enumerate(study.designs) if d.current)
+        first = spec.objectives[0]
+        seconds = [s.seconds for s in swept]
+        records = sum(s.records for s in swept)
+        summary = {
+            "case": {"kind": base.kind, "name": base.config.case.name, "file": str(base.path)},
+            "study": {
+                **spec.model_dump(mode="json"),
+                "designs": len(study.designs),
+                "states_per_design": diagrams[0].size,
+                "records": records,
+                "records_computed": sum(s.computed for s in swept),
+                "wall_time_s": time.perf_counter() - start,
+                "estimated_time_s": estimate,
+                "state_time_s_total": float(sum(seconds)),
+                "state_time_s_mean": float(sum(seconds) / records),
+                "feasible_designs": int(ok.sum()),
+                "non_dominated": [int(i) for i in np.flatnonzero(front)],
+            },
+            "current": _row(study, metrics, current),
+            "best": None
+            if best is None
+            else {
+                **_row(study, metrics, best),
+                "objective": first,
+                "gain_over_current": float(metrics[first][best] / metrics[first][current] - 1.0)
+                if metrics[first][current] != 0
+                else None,
+            },
+            "designs": [_row(study, metrics, i) for i in range(len(study.designs))],
+        }
+        x_name, y_name = spec.objectives[1], spec.objectives[0]
+        result = CaseResult(
+            summary=summary,
+            datasets={"study": _dataset(study, metrics, ok, front)},
+            figures={
+                "pareto": lambda: plots.pareto_front(
+                    metrics[x_name],
+                    metrics[y_name],
+                    feasible=ok,
+                    front=front,
+                    current=np.array([d.current for d in study.designs]),
+                    x_label=f"{x_name} [{METRICS[x_name].unit}]",
+                    y_label=f"{y_name} [{METRICS[y_name].unit}]",
+                    title=f"{len(study.designs)} designs, {int(ok.sum())} feasible",
+                )
+            },
+        )
+        atomic_write_text(output / CSV_FILE, _csv_text(study, metrics, ok, front))
+        folder.write(result, extra=[output / CSV_FILE])
+    return StudyOutcome(
+        study=study, metrics=metrics, feasible=ok, front=front, states=swept, summary=summary
+    )
