@@ -1,0 +1,255 @@
+"""Design studies (``wearlife study``): designs, the front, and one design against the sweep."""
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from wearlife.cli import main
+from wearlife.config import load_case
+from wearlife.constants import SECONDS_PER_YEAR
+from wearlife.errors import InputError
+from wearlife.study.designs import design_points
+from wearlife.study.front import feasible, non_dominated
+from wearlife.study.spec import parse_constraint, study_section
+from wearlife.sweep.states import read_sweep
+
+EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
+
+#: The bundled climate case cut to 3 sea states (2 operating), 200 s records, 2 records for the
+#: largest contributor, and a small Monte Carlo.
+SHORT = [
+    ("duration = 1500.0", "duration = 200.0"),
+    ("stats_window = [200.0, 1400.0]", "stats_window = [50.0, 200.0]"),
+    ("fit_interval = 200.0", "fit_interval = 50.0"),
+    ("hs_edges = [", "hs_edges = [0.0, 0.5, 1.5, 2.5]\nold_hs = ["),
+    ("tp_edges = [", "tp_edges = [7.0, 11.0]\nold_tp = ["),
+    ("min_probability = 1e-4", "min_probability = 0.0"),
+    ("seeds_per_state = 5", "seeds_per_state = 2"),
+    ("replicated_states = 10", "replicated_states = 1"),
+    ("\nsamples = 20000", "\nsamples = 2000"),
+    ("mc_max_samples = 200000", "mc_max_samples = 20000"),
+]
+STUDY = """
+[study]
+design = "grid"
+constraints = ["life_r90_hours >= 100", "max_pressure <= 35e6"]
+
+[study.variables]
+"pto.generator.damping" = { values = [0.73, 1.2] }
+"""
+
+
+def short_text(study: str = STUDY) -> str:
+    text = (EXAMPLES / "wec_sphere.toml").read_text()
+    for old, new in SHORT:
+        assert old in text
+        text = text.replace(old, new)
+    text = "\n".join(line for line in text.splitlines() if not line.startswith("old_"))
+    return text + "\n" + study
+
+
+@pytest.fixture(scope="module")
+def study_dir(tmp_path_factory):
+    pytest.importorskip("openturns")
+    root = tmp_path_factory.mktemp("study")
+    case = root / "case.toml"
+    case.write_text(short_text())
+    out = root / "out"
+    assert main(["study", str(case), "-o", str(out), "--no-progress"]) == 0
+    return case, out
+
+
+def read(path: Path) -> dict:
+    return json.loads((path / "summary.json").read_text())
+
+
+def test_a_design_gives_what_sweep_and_reliability_give_on_its_case(study_dir, tmp_path):
+    case, out = study_dir
+    summary = read(out)
+    assert summary["study"]["designs"] == 2  # the case's own 0.73 is one of the values
+    design = next(d for d in summary["designs"] if d["values"]["pto.generator.damping"] == 1.2)
+    text = case.read_text()
+    own = tmp_path / "design.toml"
+    own.write_text(text.replace("\ndamping = 0.73 ", "\ndamping = 1.2 ", 1))
+    assert own.read_text() != text
+    sweep, rel = tmp_path / "sweep", tmp_path / "rel"
+    assert main(["sweep", str(own), "-o", str(sweep), "--no-progress"]) == 0
+    assert main(["reliability", str(own), "--from", str(sweep), "-o", str(rel)]) == 0
+    swept, reliability = read(sweep), read(rel)
+    m = design["metrics"]
+    assert m["life_hours"] == pytest.approx(swept["long_term"]["life"]["hours"], rel=5e-3)
+    assert m["life_r90_hours"] == pytest.approx(
+        reliability["reliability"]["life_at_target_hours"], rel=5e-3
+    )  # the case's target reliability is 0.9
+    service = reliability["reliability"]["maintenance"]["service"]["monte_carlo"]["probability"]
+    assert m["failure_probability_service"] == pytest.approx(service, rel=5e-3, abs=1e-12)
+    contacts = swept["long_term"]["extremes"]["contacts_per_year"]
+    assert m["end_stop_contacts_per_year"] == pytest.approx(contacts, rel=5e-3, abs=1e-9)
+    _, diagram, results = read_sweep(sweep)
+    q = diagram.probability
+    generator = sum(p * r.extras.get("generator_mean_power", 0.0) for p, r in zip(q, results))
+    assert m["annual_energy"] == pytest.approx(generator * SECONDS_PER_YEAR, rel=5e-3)
+    assert m["max_pressure"] == pytest.approx(
+        max(r.mean_sealed_pressure for r in results if r.operating), rel=5e-3
+    )
+
+
+def test_energy_is_below_the_absorbed_power_and_damping_moves_it(study_dir):
+    _, out = study_dir
+    designs = read(out)["designs"]
+    for d in designs:
+        m = d["metrics"]
+        # the generator gets what the waves give less the PTO's losses (all > 0)
+        assert 0.0 < m["generator_power"] < m["absorbed_power"]
+        assert m["annual_energy"] == pytest.approx(m["generator_power"] * SECONDS_PER_YEAR)
+        assert m["life_r90_hours"] < m["life_hours"]  # R = 0.9 lies below the median life
+    a, b = (d["metrics"] for d in designs)
+    assert a["annual_energy"] != b["annual_energy"] and a["life_hours"] != b["life_hours"]
+
+
+def test_outputs_list_every_design_with_its_flags(study_dir):
+    import xarray as xr
+
+    _, out = study_dir
+    summary = read(out)
+    with xr.open_dataset(out / "study.nc") as ds:
+        assert ds.sizes["design"] == 2
+        assert list(ds["pto.generator.damping"].values) == [0.73, 1.2]
+        assert ds["current"].values.tolist() == [1, 0]
+        energy = ds["annual_energy"].values
+        assert ds["annual_energy"].attrs["units"] == "J"
+    rows = (out / "study.csv").read_text().splitlines()
+    assert len(rows) == 3 and rows[0].startswith("design,pto.generator.damping,")
+    front = summary["study"]["non_dominated"]
+    assert front and all(0 <= i < 2 for i in front)
+    best = summary["best"]
+    assert best["metrics"]["annual_energy"] == pytest.approx(max(energy))
+    assert (out / "pareto.png").stat().st_size > 0
+    assert set(summary["output"]["files"]) >= {"study.nc", "study.csv", "pareto.png"}
+
+
+def test_a_killed_study_resumes_computing_only_the_lost_state(study_dir, tmp_path):
+    import shutil
+
+    case, out = study_dir
+    copy = tmp_path / "copy"
+    shutil.copytree(out, copy)
+    lost = copy / "states" / "design_001_state_00001.json"
+    lost.unlink()  # as if killed while that state ran
+    (copy / "summary.json").unlink()
+    stamps = {p.name: p.stat().st_mtime_ns for p in (copy / "states").glob("*.json")}
+    assert main(["study", str(case), "-o", str(copy), "--resume", "--no-progress"]) == 0
+    again, first = read(copy), read(out)
+    assert again["study"]["records_computed"] == 1
+    assert again["designs"] == first["designs"]
+    for name, stamp in stamps.items():
+        assert (copy / "states" / name).stat().st_mtime_ns == stamp
+    # another study in the same folder: its states' inputs differ, the resume is refused
+    other = tmp_path / "other.toml"
+    other.write_text(case.read_text().replace("values = [0.73, 1.2]", "values = [0.73, 1.4]"))
+    assert main(["study", str(other), "-o", str(copy), "--resume", "--no-progress"]) == 2
+
+
+def test_non_dominated_set_of_known_points():
+    # maximise energy and life: (3, 1) and (1, 3) and (2, 2) trade off; (1, 1) is dominated
+    # by all of them, (2, 2) also dominates (2, 1.5); (4, 4) is infeasible
+    metrics = {
+        "annual_energy": np.array([3.0, 1.0, 2.0, 1.0, 2.0, 4.0]),
+        "life_r90_hours": np.array([1.0, 3.0, 2.0, 1.0, 1.5, 4.0]),
+        "max_pressure": np.array([1.0, 1.0, 1.0, 1.0, 1.0, 9.0]),
+    }
+    ok = feasible(metrics, [parse_constraint("max_pressure <= 5")])
+    assert ok.tolist() == [True] * 5 + [False]
+    front = non_dominated(metrics, ["annual_energy", "life_r90_hours"], ok)
+    assert front.tolist() == [True, True, True, False, False, False]
+    # a minimised objective reverses the sense: (3, 1 Pa) beats every other low-pressure
+    # design, (4, 9 Pa) has the most energy
+    front = non_dominated(metrics, ["annual_energy", "max_pressure"], np.ones(6, dtype=bool))
+    assert front.tolist() == [True, False, False, False, False, True]
+
+
+def _spec(**study):
+    return study_section({"variables": {"a.x": {"low": 0.0, "high": 1.0, "count": 3}}} | study)
+
+
+def test_grid_is_the_full_factorial():
+    spec = study_section(
+        {
+            "variables": {
+                "a.x": {"low": 1.0, "high": 2.0, "count": 3},
+                "b.y": {"values": [10.0, 20.0]},
+            }
+        }
+    )
+    points = design_points(spec)
+    assert len(points) == 6
+    assert sorted({p["a.x"] for p in points}) == [1.0, 1.5, 2.0]
+    assert sorted({p["b.y"] for p in points}) == [10.0, 20.0]
+
+
+@pytest.mark.parametrize("design", ["lhs", "sobol"])
+def test_space_filling_designs_fill_every_stratum(design):
+    n = 16
+    spec = study_section(
+        {
+            "design": design,
+            "samples": n,
+            "seed": 3,
+            "variables": {"a.x": {"low": 0.0, "high": 1.0}, "b.y": {"low": -2.0, "high": 2.0}},
+        }
+    )
+    points = design_points(spec)
+    assert len(points) == n
+    # a Latin hypercube, and a scrambled Sobol' net in base 2, put one point in each of the n
+    # equal strata of every variable (Owen, "Scrambling Sobol' and Niederreiter-Xing points")
+    for key, (low, high) in {"a.x": (0.0, 1.0), "b.y": (-2.0, 2.0)}.items():
+        u = (np.array([p[key] for p in points]) - low) / (high - low)
+        assert sorted(np.floor(u * n).astype(int)) == list(range(n))
+
+
+@pytest.mark.parametrize(
+    ("table", "field", "words"),
+    [
+        ({"desing": "grid"}, "study.desing", "unknown key"),
+        ({"design": "sobol", "samples": 12}, "study", "power of 2"),
+        ({"samples": 8}, "study", "lhs"),
+        ({"constraints": ["life >= 3"]}, "study.constraints", "unknown metric"),
+        ({"constraints": ["life_hours > 3"]}, "study.constraints", "metric >= number"),
+        ({"objectives": ["annual_energy"]}, "study.objectives", "at least 2"),
+        ({"variables": {"x": {"values": [1.0]}}}, "study.variables", "dotted"),
+        ({"variables": {"a.x": {"low": 2.0, "high": 1.0, "count": 2}}}, "study.variables", "low"),
+    ],
+)
+def test_bad_study_tables_are_one_line_errors(table, field, words):
+    with pytest.raises(InputError) as info:
+        _spec(**table)
+    assert info.value.field.startswith(field)
+    assert words in str(info.value) and "\n" not in str(info.value)
+
+
+@pytest.mark.parametrize(
+    ("variables", "words"),
+    [
+        ('"pto.generator.dampin" = { values = [1.0] }', "no key 'dampin'"),
+        ('"pto.generator.damping" = { values = [-1.0, 1.0] }', "design 1"),
+        ('"pto.generator" = { values = [1.0] }', "single number"),
+    ],
+)
+def test_bad_designs_are_refused_before_any_work(tmp_path, capsys, variables, words):
+    case = tmp_path / "case.toml"
+    case.write_text(short_text(f"[study]\n[study.variables]\n{variables}\n"))
+    out = tmp_path / "out"
+    assert main(["study", str(case), "-o", str(out), "--no-progress"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert words in err and len(err.splitlines()) == 1
+    assert not out.exists()
+
+
+def test_other_commands_read_the_case_without_its_study(tmp_path):
+    case = tmp_path / "case.toml"
+    case.write_text(short_text())
+    plain = tmp_path / "plain.toml"
+    plain.write_text(short_text(""))
+    assert load_case(case).config == load_case(plain).config
