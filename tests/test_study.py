@@ -89,7 +89,8 @@ def test_a_design_gives_what_sweep_and_reliability_give_on_its_case(study_dir, t
     assert m["end_stop_contacts_per_year"] == pytest.approx(contacts, rel=5e-3, abs=1e-9)
     _, diagram, results = read_sweep(sweep)
     q = diagram.probability
-    generator = sum(p * r.extras.get("generator_mean_power", 0.0) for p, r in zip(q, results))
+    powers = [r.extras.get("generator_mean_power", 0.0) for r in results]
+    generator = float(np.dot(q, powers))
     assert m["annual_energy"] == pytest.approx(generator * SECONDS_PER_YEAR, rel=5e-3)
     assert m["max_pressure"] == pytest.approx(
         max(r.mean_sealed_pressure for r in results if r.operating), rel=5e-3
@@ -245,6 +246,30 @@ def test_bad_designs_are_refused_before_any_work(tmp_path, capsys, variables, wo
     err = capsys.readouterr().err.strip()
     assert words in err and len(err.splitlines()) == 1
     assert not out.exists()
+
+
+def test_linked_keys_follow_their_variable_into_each_design(tmp_path):
+    from wearlife.study.run import load_study
+
+    case = tmp_path / "case.toml"
+    case.write_text(
+        short_text(
+            "[study]\n[study.variables]\n"
+            '"pto.seal.preload" = { values = [4000.0, 5000.0], linked = '
+            '{ "reliability.preload_pressure.mean" = [5.063e6, 6.329e6] } }\n'
+        )
+    )
+    designs = load_study(case).designs
+    assert [d.current for d in designs] == [True, False, False]  # own 4630 N is not a value
+    for d in designs:
+        cfg = d.case.config
+        assert cfg.pto.seal.preload == d.values["pto.seal.preload"]
+        assert (
+            cfg.reliability.preload_pressure.mean == d.values["reliability.preload_pressure.mean"]
+        )
+    assert designs[2].case.config.reliability.preload_pressure.mean == 6.329e6
+    with pytest.raises(InputError, match="one value per value"):
+        _spec(variables={"a.x": {"values": [1.0, 2.0], "linked": {"b.y": [1.0]}}})
 
 
 def test_other_commands_read_the_case_without_its_study(tmp_path):

@@ -47,7 +47,7 @@ def _print_best(outcome: StudyOutcome) -> None:
         f"{len(study.designs)} feasible; * non-dominated, > current design)"
     )
     table.add_column("design", justify="right")
-    for key in spec.variables:
+    for key in study.designs[0].values:
         table.add_column(escape(key), justify="right")
     for name in shown:
         unit = _SHOWN.get(name, (1.0, METRICS[name].unit))[1]

@@ -51,15 +51,18 @@ class Design:
 def _grid_values(var: Variable) -> list[Value]:
     if var.values is not None:
         return list(var.values)
-    assert var.low is not None and var.high is not None and var.count is not None
-    return [float(v) for v in np.linspace(var.low, var.high, var.count)]
+    return [float(v) for v in np.linspace(float(var.low), float(var.high), int(var.count))]
 
 
 def _from_unit(var: Variable, u: float) -> Value:
     if var.values is not None:
         return var.values[min(int(u * len(var.values)), len(var.values) - 1)]
-    assert var.low is not None and var.high is not None
-    return float(var.low + u * (var.high - var.low))
+    low, high = float(var.low), float(var.high)
+    return low + u * (high - low)
+
+
+def _index(var: Variable, value: Value) -> int:
+    return next(i for i, v in enumerate(var.values or ()) if _same(v, value))
 
 
 def design_points(spec: StudySection) -> list[dict[str, Value]]:
@@ -69,18 +72,19 @@ def design_points(spec: StudySection) -> list[dict[str, Value]]:
         axes = [_grid_values(spec.variables[k]) for k in keys]
         points = [dict(zip(keys, combo, strict=True)) for combo in itertools.product(*axes)]
     else:
-        d = len(keys)
-        assert spec.samples is not None
+        d, n = len(keys), int(spec.samples or 0)
         if spec.design == "lhs":
-            unit = qmc.LatinHypercube(d=d, seed=spec.seed).random(spec.samples)
+            unit = qmc.LatinHypercube(d=d, seed=spec.seed).random(n)
         else:
-            unit = qmc.Sobol(d=d, scramble=True, seed=spec.seed).random_base2(
-                int(spec.samples).bit_length() - 1
-            )
+            unit = qmc.Sobol(d=d, scramble=True, seed=spec.seed).random_base2(n.bit_length() - 1)
         points = [
             {k: _from_unit(spec.variables[k], float(u[j])) for j, k in enumerate(keys)}
             for u in unit
         ]
+    for key, var in spec.variables.items():
+        for linked, values in var.linked.items():
+            for point in points:
+                point[linked] = values[_index(var, point[key])]
     if len(points) > spec.max_designs:
         raise InputError(
             "study.max_designs",
@@ -147,8 +151,10 @@ def _same(a: Value, b: Value) -> bool:
 def study_designs(data: dict, base: LoadedCase, spec: StudySection) -> list[Design]:
     """Design 0 (the case's own settings, unless a point equals them) and the design points."""
     own = {key: current_value(base, key) for key in spec.variables}
+    for var in spec.variables.values():
+        own |= {key: current_value(base, key) for key in var.linked}
     points = design_points(spec)
-    has_own = any(all(_same(p[k], own[k]) for k in own) for p in points)
+    has_own = any(all(_same(p[k], own[k]) for k in own) for p in points)  # linked keys too
     ordered = points if has_own else [own, *points]
     designs = []
     for i, values in enumerate(ordered):

@@ -136,7 +136,7 @@ def _best(spec: StudySection, metrics: dict[str, np.ndarray], ok: np.ndarray) ->
 def _dataset(study: Study, metrics: dict, ok: np.ndarray, front: np.ndarray) -> xr.Dataset:
     designs = study.designs
     coords: dict = {"design": [d.index for d in designs]}
-    for key in study.spec.variables:
+    for key in designs[0].values:  # the variables and their linked keys
         coords[key] = ("design", [d.values[key] for d in designs])
     coords["current"] = ("design", np.array([d.current for d in designs], dtype=np.int8))
     data = {
@@ -166,7 +166,7 @@ def _number(value: float) -> str:
 def _csv_text(study: Study, metrics: dict, ok: np.ndarray, front: np.ndarray) -> str:
     out = io.StringIO()
     writer = csv.writer(out, lineterminator="\n")
-    keys = list(study.spec.variables)
+    keys = list(study.designs[0].values)
     writer.writerow(["design", *keys, *METRICS, "feasible", "non_dominated", "current"])
     for i, d in enumerate(study.designs):
         values = [

@@ -15,6 +15,11 @@ the case's wave climate exactly as ``wearlife sweep`` and ``wearlife reliability
     "pto.generator.damping" = { values = [0.5, 0.73, 1.0] }
     "latching.duration" = { low = 0.8, high = 1.4, count = 3 }
 
+A variable with a list of values may carry ``linked`` keys, set together with it (value
+:math:`k` of each linked list with value :math:`k` of the variable): a case input that another
+table repeats, e.g. the seal's preload force ``pto.seal.preload`` and the preload pressure
+``reliability.preload_pressure.mean`` = preload / contact area of the probabilistic life.
+
 A variable is a list of ``values`` or a range ``low``..``high``: ``count`` equally spaced
 values in a grid, uniform in [low, high] in a space-filling design (where a list of values is
 sampled by index, each value with equal probability). Every metric of :data:`METRICS` can be
@@ -101,6 +106,10 @@ class Variable(Model):
     low: FiniteFloat | None = Field(None, description="lower end of the range")
     high: FiniteFloat | None = Field(None, description="upper end of the range")
     count: int | None = Field(None, ge=2, description="values of the range in a grid, >= 2")
+    linked: dict[str, list[FiniteFloat | str | bool]] = Field(
+        {},
+        description="further dotted keys set with the variable, one value per value of it",
+    )
 
     @model_validator(mode="after")
     def _one_form(self) -> Variable:
@@ -114,6 +123,11 @@ class Variable(Model):
                 raise ValueError(f"needs low < high (low = {self.low:g}, high = {self.high:g})")
         if self.values is not None and len(set(map(repr, self.values))) != len(self.values):
             raise ValueError("values must be distinct")
+        if self.linked and self.values is None:
+            raise ValueError("linked keys need a list of values (one linked value per value)")
+        for key, linked in self.linked.items():
+            if len(linked) != len(self.values or ()):
+                raise ValueError(f"linked {key!r} needs one value per value of the variable")
         return self
 
 
@@ -160,7 +174,10 @@ class StudySection(Model):
     @field_validator("variables")
     @classmethod
     def _keys(cls, variables: dict[str, Variable]) -> dict[str, Variable]:
-        for key in variables:
+        keys = [*variables, *(k for v in variables.values() for k in v.linked)]
+        if len(set(keys)) != len(keys):
+            raise ValueError("a key is both a variable and linked, or linked twice")
+        for key in keys:
             parts = key.split(".")
             if len(parts) < 2 or not all(parts):
                 raise ValueError(f"{key!r} is not a dotted case-file key (table.key)")
