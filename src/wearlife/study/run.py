@@ -220,11 +220,15 @@ def run_study(
     check_cost(base.kind, base.config, runs=states, concurrent=workers, force=force, swept=True)
     estimate = estimate_seconds(study, diagrams)
     if announce is not None:
-        at_once = 1 if scheduler is not None else workers
-        guess = "" if estimate is None else f", about {estimate / at_once / 60:.3g} min"
+        where = "the scheduler's workers" if scheduler is not None else f"{workers} worker(s)"
+        guess = (
+            ""
+            if estimate is None or scheduler is not None
+            else f", about {estimate / workers / 60:.3g} min by the case's cost model"
+        )
         announce(
             f"study: {len(study.designs)} designs x {diagrams[0].size} sea states = {states} "
-            f"states on {at_once if scheduler is None else 'the scheduler'}'s workers{guess}"
+            f"states on {where}{guess}"
         )
     with claim_output(
         output,
