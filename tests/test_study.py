@@ -35,6 +35,7 @@ STUDY = """
 [study]
 design = "grid"
 constraints = ["life_r90_hours >= 100", "max_pressure <= 35e6"]
+screening = true
 
 [study.variables]
 "pto.generator.damping" = { values = [0.73, 1.2] }
@@ -110,6 +111,23 @@ def test_energy_is_below_the_absorbed_power_and_damping_moves_it(study_dir):
     assert a["annual_energy"] != b["annual_energy"] and a["life_hours"] != b["life_hours"]
 
 
+def test_screening_orders_the_designs_as_the_time_domain_does(study_dir):
+    _, out = study_dir
+    summary = read(out)
+    screening, designs = summary["screening"], summary["designs"]
+    for name, target, bound in [
+        # the unlatched linear estimate misses the power latching adds (23 % on this case)
+        ("screening_absorbed_power", "absorbed_power", 0.4),
+        ("screening_life_hours", "life_hours", 0.25),
+    ]:
+        est = np.array(screening["estimates"][name])
+        ref = np.array([d["metrics"][target] for d in designs])
+        assert np.argsort(est).tolist() == np.argsort(ref).tolist()
+        error = screening["error"][name]
+        assert error["relative_error_max_abs"] == pytest.approx(np.max(np.abs(est / ref - 1)))
+        assert error["relative_error_max_abs"] < bound
+
+
 def test_outputs_list_every_design_with_its_flags(study_dir):
     import xarray as xr
 
@@ -123,6 +141,9 @@ def test_outputs_list_every_design_with_its_flags(study_dir):
         assert ds["annual_energy"].attrs["units"] == "J"
     rows = (out / "study.csv").read_text().splitlines()
     assert len(rows) == 3 and rows[0].startswith("design,pto.generator.damping,")
+    assert rows[0].endswith(
+        "screening_absorbed_power,screening_life_hours,feasible,non_dominated,current"
+    )
     front = summary["study"]["non_dominated"]
     assert front and all(0 <= i < 2 for i in front)
     best = summary["best"]

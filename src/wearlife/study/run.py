@@ -30,6 +30,7 @@ from wearlife.results import CaseResult, atomic_write_text
 from wearlife.study.designs import Design, study_designs
 from wearlife.study.evaluate import DesignStates, design_metrics, sweep_designs
 from wearlife.study.front import feasible, non_dominated
+from wearlife.study.screening import SCREENED, screen_design, screening_error
 from wearlife.study.spec import METRICS, StudySection, study_section
 from wearlife.sweep.registry import state_model_for
 from wearlife.sweep.states import SCATTER_FILE, STATES_DIR, diagram_for_case
@@ -107,6 +108,35 @@ class StudyOutcome:
     summary: dict
 
 
+@dataclass(frozen=True)
+class Screened:
+    """Screening metrics of every design and the time they took [s]."""
+
+    values: dict[str, np.ndarray]
+    seconds: float
+
+
+def screen_designs(study: Study, diagrams: list[ScatterDiagram]) -> Screened:
+    """The frequency-domain estimate of every design (:mod:`wearlife.study.screening`)."""
+    start = time.perf_counter()
+    rows = [screen_design(d, g) for d, g in zip(study.designs, diagrams, strict=True)]
+    values = {name: np.array([r[name] for r in rows], dtype=float) for name in SCREENED}
+    return Screened(values=values, seconds=time.perf_counter() - start)
+
+
+def _screening_line(study: Study, screened: Screened) -> str:
+    power = screened.values["screening_absorbed_power"]
+    life = screened.values["screening_life_hours"]
+    order = np.argsort(-power, kind="stable")[:3]
+    best = "; ".join(
+        f"design {study.designs[i].index}: {power[i] / 1e3:.3g} kW, {life[i]:.4g} h" for i in order
+    )
+    return (
+        f"screening ({screened.seconds:.3g} s, frequency domain, unlatched): most absorbed "
+        f"power {best}"
+    )
+
+
 def _metric_arrays(rows: list[dict[str, float | None]]) -> dict[str, np.ndarray]:
     return {
         name: np.array([np.nan if r[name] is None else r[name] for r in rows], dtype=float)
@@ -145,6 +175,10 @@ def _dataset(study: Study, metrics: dict, ok: np.ndarray, front: np.ndarray) -> 
         )
         for name, m in METRICS.items()
     }
+    for name, target in SCREENED.items():
+        if name in metrics:
+            attrs = {"units": METRICS[target].unit, "long_name": f"screening estimate of {target}"}
+            data[name] = xr.Variable("design", metrics[name], attrs=attrs)
     data["feasible"] = xr.Variable("design", ok.astype(np.int8))
     data["non_dominated"] = xr.Variable("design", front.astype(np.int8))
     attrs = {
@@ -167,21 +201,12 @@ def _csv_text(study: Study, metrics: dict, ok: np.ndarray, front: np.ndarray) ->
     out = io.StringIO()
     writer = csv.writer(out, lineterminator="\n")
     keys = list(study.designs[0].values)
-    writer.writerow(["design", *keys, *METRICS, "feasible", "non_dominated", "current"])
+    names = [*METRICS, *(n for n in SCREENED if n in metrics)]
+    writer.writerow(["design", *keys, *names, "feasible", "non_dominated", "current"])
     for i, d in enumerate(study.designs):
-        values = [
-            "" if not np.isfinite(metrics[m][i]) else repr(float(metrics[m][i])) for m in METRICS
-        ]
-        writer.writerow(
-            [
-                d.index,
-                *(d.values[k] for k in keys),
-                *values,
-                int(ok[i]),
-                int(front[i]),
-                int(d.current),
-            ]
-        )
+        values = [_number(metrics[m][i]) for m in names]
+        flags = [int(ok[i]), int(front[i]), int(d.current)]
+        writer.writerow([d.index, *(d.values[k] for k in keys), *values, *flags])
     return out.getvalue()
 
 
@@ -191,9 +216,7 @@ def _row(study: Study, metrics: dict, i: int) -> dict:
         "design": d.index,
         "values": dict(d.values),
         "current": d.current,
-        "metrics": {
-            m: None if not np.isfinite(metrics[m][i]) else float(metrics[m][i]) for m in METRICS
-        },
+        "metrics": {m: _finite(metrics[m][i]) for m in METRICS},
     }
 
 
@@ -230,6 +253,9 @@ def run_study(
             f"study: {len(study.designs)} designs x {diagrams[0].size} sea states = {states} "
             f"states on {where}{guess}"
         )
+    screened = screen_designs(study, diagrams) if study.spec.screening else None
+    if screened is not None and announce is not None:
+        announce(_screening_line(study, screened))
     with claim_output(
         output,
         command="study",
@@ -292,6 +318,14 @@ def run_study(
             },
             "designs": [_row(study, metrics, i) for i in range(len(study.designs))],
         }
+        if screened is not None:
+            metrics = {**metrics, **screened.values}
+            ran = [True] * len(study.designs)
+            summary["screening"] = {
+                "wall_time_s": screened.seconds,
+                "error": screening_error(screened.values, metrics, ran),
+                "estimates": {k: v.tolist() for k, v in screened.values.items()},
+            }
         x_name, y_name = spec.objectives[1], spec.objectives[0]
         result = CaseResult(
             summary=summary,

@@ -153,6 +153,11 @@ class StudySection(Model):
     constraints: list[str] = Field([], description="'metric >= number' or 'metric <= number'")
     max_designs: int = Field(400, ge=1, description="largest number of designs the study accepts")
     best: int = Field(10, ge=1, le=100, description="rows of the terminal table of best designs")
+    screening: bool = Field(
+        False,
+        description="estimate every design in the frequency domain first (wec cases), "
+        "and report the estimate's error against the time domain",
+    )
 
     @field_validator("objectives")
     @classmethod
