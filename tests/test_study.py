@@ -128,6 +128,27 @@ def test_screening_orders_the_designs_as_the_time_domain_does(study_dir):
         assert error["relative_error_max_abs"] < bound
 
 
+def test_screen_top_runs_only_the_current_and_the_best_screened_designs(tmp_path):
+    pytest.importorskip("openturns")
+    study = STUDY.replace("values = [0.73, 1.2]", "values = [0.5, 0.73, 1.2]")
+    study = study.replace("screening = true", "screening = true\nscreen_top = 1")
+    case = tmp_path / "case.toml"
+    case.write_text(short_text(study))
+    out = tmp_path / "out"
+    assert main(["study", str(case), "-o", str(out), "--no-progress"]) == 0
+    summary = read(out)
+    power = summary["screening"]["estimates"]["screening_absorbed_power"]
+    best = int(np.argmax(power))
+    current = next(d["design"] for d in summary["designs"] if d["current"])
+    assert summary["study"]["time_domain_designs"] == sorted({best, current})
+    skipped = [d for d in summary["designs"] if not d["time_domain"]]
+    assert skipped and all(d["metrics"]["annual_energy"] is None for d in skipped)
+    assert not any(
+        p.name.startswith(f"design_{skipped[0]['design']:03d}") for p in (out / "states").iterdir()
+    )
+    assert summary["screening"]["error"]["screening_life_hours"]["designs"] == 2
+
+
 def test_outputs_list_every_design_with_its_flags(study_dir):
     import xarray as xr
 
@@ -142,7 +163,7 @@ def test_outputs_list_every_design_with_its_flags(study_dir):
     rows = (out / "study.csv").read_text().splitlines()
     assert len(rows) == 3 and rows[0].startswith("design,pto.generator.damping,")
     assert rows[0].endswith(
-        "screening_absorbed_power,screening_life_hours,feasible,non_dominated,current"
+        "screening_absorbed_power,screening_life_hours,feasible,non_dominated,current,time_domain"
     )
     front = summary["study"]["non_dominated"]
     assert front and all(0 <= i < 2 for i in front)

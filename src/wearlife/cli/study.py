@@ -31,6 +31,12 @@ def _value(value: object) -> str:
     return f"{value:.4g}" if isinstance(value, float) else str(value)
 
 
+def _feasibility(outcome: StudyOutcome, i: int) -> str:
+    if not outcome.summary["designs"][i]["time_domain"]:
+        return "screened out"
+    return "yes" if outcome.feasible[i] else "no"
+
+
 def _print_best(outcome: StudyOutcome) -> None:
     study = outcome.study
     spec = study.spec
@@ -60,7 +66,7 @@ def _print_best(outcome: StudyOutcome) -> None:
             f"{mark}{d.index}",
             *(_value(v) for v in d.values.values()),
             *(_cell(name, m[name][i]) for name in shown),
-            "yes" if outcome.feasible[i] else "no",
+            _feasibility(outcome, i),
         )
     print_table(console, table)
 

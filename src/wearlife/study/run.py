@@ -31,7 +31,7 @@ from wearlife.study.designs import Design, study_designs
 from wearlife.study.evaluate import DesignStates, design_metrics, sweep_designs
 from wearlife.study.front import feasible, non_dominated
 from wearlife.study.screening import SCREENED, screen_design, screening_error
-from wearlife.study.spec import METRICS, StudySection, study_section
+from wearlife.study.spec import METRICS, SCREENING_OF, StudySection, study_section
 from wearlife.sweep.registry import state_model_for
 from wearlife.sweep.states import SCATTER_FILE, STATES_DIR, diagram_for_case
 from wearlife.waves.scatter import ScatterDiagram, write_scatter
@@ -85,10 +85,10 @@ def load_study(path: str | Path) -> Study:
     return Study(base=base, spec=spec, designs=study_designs(case_data, base, spec))
 
 
-def estimate_seconds(study: Study, diagrams: list[ScatterDiagram]) -> float | None:
-    """Estimated computing time of every design's states [s] (one worker); None: no model."""
+def estimate_seconds(designs: list[Design], diagrams: list[ScatterDiagram]) -> float | None:
+    """Estimated computing time of the designs' states [s] (one worker); None: no model."""
     total = 0.0
-    for d, diagram in zip(study.designs, diagrams, strict=True):
+    for d, diagram in zip(designs, diagrams, strict=True):
         cost = estimate_cost(d.case.kind, d.case.config, runs=diagram.size, swept=True)
         if cost is None:
             return None
@@ -124,6 +124,19 @@ def screen_designs(study: Study, diagrams: list[ScatterDiagram]) -> Screened:
     return Screened(values=values, seconds=time.perf_counter() - start)
 
 
+def _time_domain(study: Study, screened: Screened | None) -> np.ndarray:
+    """Which designs run in the time domain: all, or the current and the screen_top best."""
+    n = len(study.designs)
+    top = study.spec.screen_top
+    if screened is None or top is None or top >= n:
+        return np.ones(n, dtype=bool)
+    score = screened.values[SCREENING_OF[study.spec.objectives[0]]]
+    ran = np.zeros(n, dtype=bool)
+    ran[np.argsort(-score, kind="stable")[:top]] = True
+    ran[[i for i, d in enumerate(study.designs) if d.current]] = True
+    return ran
+
+
 def _screening_line(study: Study, screened: Screened) -> str:
     power = screened.values["screening_absorbed_power"]
     life = screened.values["screening_life_hours"]
@@ -144,9 +157,9 @@ def _metric_arrays(rows: list[dict[str, float | None]]) -> dict[str, np.ndarray]
     }
 
 
-def _check_available(spec: StudySection, metrics: dict[str, np.ndarray]) -> None:
+def _check_available(spec: StudySection, metrics: dict[str, np.ndarray], ran: np.ndarray) -> None:
     for name in {*spec.objectives, *(c.metric for c in spec.parsed_constraints())}:
-        if not np.all(np.isfinite(metrics[name])):
+        if not np.all(np.isfinite(metrics[name][ran])):
             raise InputError(
                 "study.objectives",
                 name,
@@ -163,7 +176,9 @@ def _best(spec: StudySection, metrics: dict[str, np.ndarray], ok: np.ndarray) ->
     return None if candidates.size == 0 else int(candidates[np.argmax(values[candidates])])
 
 
-def _dataset(study: Study, metrics: dict, ok: np.ndarray, front: np.ndarray) -> xr.Dataset:
+def _dataset(
+    study: Study, metrics: dict, ok: np.ndarray, front: np.ndarray, ran: np.ndarray
+) -> xr.Dataset:
     designs = study.designs
     coords: dict = {"design": [d.index for d in designs]}
     for key in designs[0].values:  # the variables and their linked keys
@@ -181,6 +196,7 @@ def _dataset(study: Study, metrics: dict, ok: np.ndarray, front: np.ndarray) -> 
             data[name] = xr.Variable("design", metrics[name], attrs=attrs)
     data["feasible"] = xr.Variable("design", ok.astype(np.int8))
     data["non_dominated"] = xr.Variable("design", front.astype(np.int8))
+    data["time_domain"] = xr.Variable("design", ran.astype(np.int8))
     attrs = {
         "design_kind": study.spec.design,
         "objectives": ", ".join(study.spec.objectives),
@@ -197,25 +213,29 @@ def _number(value: float) -> str:
     return repr(float(value)) if np.isfinite(value) else ""
 
 
-def _csv_text(study: Study, metrics: dict, ok: np.ndarray, front: np.ndarray) -> str:
+def _csv_text(
+    study: Study, metrics: dict, ok: np.ndarray, front: np.ndarray, ran: np.ndarray
+) -> str:
     out = io.StringIO()
     writer = csv.writer(out, lineterminator="\n")
     keys = list(study.designs[0].values)
     names = [*METRICS, *(n for n in SCREENED if n in metrics)]
-    writer.writerow(["design", *keys, *names, "feasible", "non_dominated", "current"])
+    flags = ["feasible", "non_dominated", "current", "time_domain"]
+    writer.writerow(["design", *keys, *names, *flags])
     for i, d in enumerate(study.designs):
         values = [_number(metrics[m][i]) for m in names]
-        flags = [int(ok[i]), int(front[i]), int(d.current)]
-        writer.writerow([d.index, *(d.values[k] for k in keys), *values, *flags])
+        marks = [int(ok[i]), int(front[i]), int(d.current), int(ran[i])]
+        writer.writerow([d.index, *(d.values[k] for k in keys), *values, *marks])
     return out.getvalue()
 
 
-def _row(study: Study, metrics: dict, i: int) -> dict:
+def _row(study: Study, metrics: dict, i: int, ran: np.ndarray) -> dict:
     d = study.designs[i]
     return {
         "design": d.index,
         "values": dict(d.values),
         "current": d.current,
+        "time_domain": bool(ran[i]),
         "metrics": {m: _finite(metrics[m][i]) for m in METRICS},
     }
 
@@ -238,10 +258,16 @@ def run_study(
     """
     start = time.perf_counter()
     base = study.base
-    diagrams = [diagram_for_case(d.case.config.long_term, d.case.resolve) for d in study.designs]
+    everyone = [diagram_for_case(d.case.config.long_term, d.case.resolve) for d in study.designs]
+    screened = screen_designs(study, everyone) if study.spec.screening else None
+    if screened is not None and announce is not None:
+        announce(_screening_line(study, screened))
+    ran = _time_domain(study, screened)
+    designs = [d for d, r in zip(study.designs, ran, strict=True) if r]
+    diagrams = [g for g, r in zip(everyone, ran, strict=True) if r]
     states = sum(d.size for d in diagrams)
     check_cost(base.kind, base.config, runs=states, concurrent=workers, force=force, swept=True)
-    estimate = estimate_seconds(study, diagrams)
+    estimate = estimate_seconds(designs, diagrams)
     if announce is not None:
         where = "the scheduler's workers" if scheduler is not None else f"{workers} worker(s)"
         guess = (
@@ -250,12 +276,9 @@ def run_study(
             else f", about {estimate / workers / 60:.3g} min by the case's cost model"
         )
         announce(
-            f"study: {len(study.designs)} designs x {diagrams[0].size} sea states = {states} "
-            f"states on {where}{guess}"
+            f"study: {len(designs)} of {len(study.designs)} designs in the time domain x "
+            f"{diagrams[0].size} sea states = {states} states on {where}{guess}"
         )
-    screened = screen_designs(study, diagrams) if study.spec.screening else None
-    if screened is not None and announce is not None:
-        announce(_screening_line(study, screened))
     with claim_output(
         output,
         command="study",
@@ -269,7 +292,7 @@ def run_study(
         write_scatter(output / SCATTER_FILE, diagrams[0])
         folder.record([output / SCATTER_FILE])
         swept = sweep_designs(
-            study.designs,
+            designs,
             diagrams,
             output,
             workers=workers,
@@ -277,14 +300,15 @@ def run_study(
             resume=resume,
             progress=progress,
         )
-        rows = [
-            design_metrics(d, diagram, s.results)
-            for d, diagram, s in zip(study.designs, diagrams, swept, strict=True)
-        ]
-        metrics = _metric_arrays(rows)
+        by_design = {
+            d.index: design_metrics(d, diagram, s.results)
+            for d, diagram, s in zip(designs, diagrams, swept, strict=True)
+        }
+        missing = dict.fromkeys(METRICS)
+        metrics = _metric_arrays([by_design.get(d.index, missing) for d in study.designs])
         spec = study.spec
-        _check_available(spec, metrics)
-        ok = feasible(metrics, spec.parsed_constraints())
+        _check_available(spec, metrics, ran)
+        ok = feasible(metrics, spec.parsed_constraints()) & ran
         front = non_dominated(metrics, spec.objectives, ok)
         best = _best(spec, metrics, ok)
         current = next(i for i, d in enumerate(study.designs) if d.current)
@@ -296,6 +320,7 @@ def run_study(
             "study": {
                 **spec.model_dump(mode="json"),
                 "designs": len(study.designs),
+                "time_domain_designs": [d.index for d in designs],
                 "states_per_design": diagrams[0].size,
                 "records": records,
                 "records_computed": sum(s.computed for s in swept),
@@ -306,21 +331,20 @@ def run_study(
                 "feasible_designs": int(ok.sum()),
                 "non_dominated": [int(i) for i in np.flatnonzero(front)],
             },
-            "current": _row(study, metrics, current),
+            "current": _row(study, metrics, current, ran),
             "best": None
             if best is None
             else {
-                **_row(study, metrics, best),
+                **_row(study, metrics, best, ran),
                 "objective": first,
                 "gain_over_current": float(metrics[first][best] / metrics[first][current] - 1.0)
                 if metrics[first][current] != 0
                 else None,
             },
-            "designs": [_row(study, metrics, i) for i in range(len(study.designs))],
+            "designs": [_row(study, metrics, i, ran) for i in range(len(study.designs))],
         }
         if screened is not None:
             metrics = {**metrics, **screened.values}
-            ran = [True] * len(study.designs)
             summary["screening"] = {
                 "wall_time_s": screened.seconds,
                 "error": screening_error(screened.values, metrics, ran),
@@ -329,7 +353,7 @@ def run_study(
         x_name, y_name = spec.objectives[1], spec.objectives[0]
         result = CaseResult(
             summary=summary,
-            datasets={"study": _dataset(study, metrics, ok, front)},
+            datasets={"study": _dataset(study, metrics, ok, front, ran)},
             figures={
                 "pareto": lambda: plots.pareto_front(
                     metrics[x_name],
@@ -343,7 +367,7 @@ def run_study(
                 )
             },
         )
-        atomic_write_text(output / CSV_FILE, _csv_text(study, metrics, ok, front))
+        atomic_write_text(output / CSV_FILE, _csv_text(study, metrics, ok, front, ran))
         folder.write(result, extra=[output / CSV_FILE])
     return StudyOutcome(
         study=study, metrics=metrics, feasible=ok, front=front, states=swept, summary=summary

@@ -61,6 +61,15 @@ METRICS: dict[str, Metric] = {
     "end_stop_contacts_per_year": Metric("1/year", "min", "expected end-stop contacts per year"),
 }
 
+#: Time-domain metric -> the screening estimate that ranks it (:mod:`wearlife.study.screening`).
+SCREENING_OF = {
+    "annual_energy": "screening_absorbed_power",
+    "absorbed_power": "screening_absorbed_power",
+    "generator_power": "screening_absorbed_power",
+    "life_hours": "screening_life_hours",
+    "life_r90_hours": "screening_life_hours",
+}
+
 _CONSTRAINT = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*(<=|>=)\s*(\S+)\s*$")
 
 
@@ -158,6 +167,12 @@ class StudySection(Model):
         description="estimate every design in the frequency domain first (wec cases), "
         "and report the estimate's error against the time domain",
     )
+    screen_top: int | None = Field(
+        None,
+        ge=1,
+        description="run the time domain only for the current design and the screen_top "
+        "designs the screening ranks best in the first objective",
+    )
 
     @field_validator("objectives")
     @classmethod
@@ -203,6 +218,18 @@ class StudySection(Model):
                 raise ValueError(f'design = "{self.design}" needs samples (designs)')
             if self.design == "sobol" and self.samples & (self.samples - 1):
                 raise ValueError(f"sobol needs a power of 2 samples, not {self.samples}")
+        return self
+
+    @model_validator(mode="after")
+    def _screen(self) -> StudySection:
+        if self.screen_top is not None:
+            if not self.screening:
+                raise ValueError("screen_top needs screening = true")
+            if self.objectives[0] not in SCREENING_OF:
+                raise ValueError(
+                    f"screen_top ranks by the first objective, which the screening estimates "
+                    f"for {', '.join(SCREENING_OF)} only, not {self.objectives[0]!r}"
+                )
         return self
 
     def parsed_constraints(self) -> list[Constraint]:
