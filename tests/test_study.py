@@ -173,6 +173,17 @@ def test_outputs_list_every_design_with_its_flags(study_dir):
     assert set(summary["output"]["files"]) >= {"study.nc", "study.csv", "pareto.png"}
 
 
+def test_report_of_a_study_lists_its_designs_and_the_best(study_dir):
+    from wearlife.report.page import build_report, folder_kind
+
+    _, out = study_dir
+    summary = read(out)
+    assert folder_kind(summary) == "study"
+    page = build_report(out)
+    assert "Design study: 2 designs" in page and "data:image/png;base64," in page
+    assert f"design {summary['best']['design']}" in page and "(current)" in page
+
+
 def test_a_killed_study_resumes_computing_only_the_lost_state(study_dir, tmp_path):
     import shutil
 

@@ -1,4 +1,4 @@
-"""One self-contained HTML page for a result folder (a run, a sweep or a reliability analysis).
+"""One self-contained HTML page for a result folder: a run, sweep, reliability or design study.
 
 Everything is inside the file: the folder's PNG figures as base64 ``data:`` images, the
 summary as tables, for a ``wec`` run the energy budget per component as a figure and the PTO
@@ -47,9 +47,11 @@ window.addEventListener('load', function () {
 
 
 def folder_kind(summary: dict[str, Any]) -> str:
-    """``run``, ``sweep`` or ``reliability`` from a result folder's ``summary.json``."""
+    """``run``, ``sweep``, ``reliability`` or ``study`` from a folder's ``summary.json``."""
     if "long_term" in summary and "sweep" in summary:
         return "sweep"
+    if "study" in summary and "designs" in summary:
+        return "study"
     if "reliability" in summary and "aggregates" in summary:
         return "reliability"
     return "run"
@@ -122,6 +124,8 @@ CAPTIONS = {
     "regularised form.",
     "heave_motion": "Heave of the buoy over time.",
     "wave_elevation": "Wave elevation at the buoy over time.",
+    "pareto": "The designs of the study in its first two objectives: feasible (filled), "
+    "infeasible (hollow), the non-dominated set joined, the current design ringed.",
 }
 
 
@@ -204,6 +208,41 @@ def _sweep_sections(summary: dict[str, Any]) -> list[str]:
     ]
 
 
+def _study_sections(summary: dict[str, Any]) -> list[str]:
+    """The designs of a study folder: values, objectives, feasibility; the best design."""
+    study = summary["study"]
+    designs = summary["designs"]
+    objectives = study["objectives"]
+    keys = list(designs[0]["values"]) if designs else []
+    front = set(study["non_dominated"])
+    head = "".join(f"<th>{escape(k)}</th>" for k in ["design", *keys, *objectives])
+    rows = "".join(
+        "<tr>"
+        + f"<td>{d['design']}{' (current)' if d['current'] else ''}</td>"
+        + "".join(f"<td>{_cell(d['values'][k])}</td>" for k in keys)
+        + "".join(f"<td>{_cell(d['metrics'][o])}</td>" for o in objectives)
+        + f"<td>{'yes' if d['design'] in front else ''}</td></tr>"
+        for d in designs
+    )
+    best = summary.get("best")
+    line = (
+        "no design meets the constraints"
+        if best is None
+        else f"best feasible design by {best['objective']}: design {best['design']}"
+        + (
+            ""
+            if best["gain_over_current"] is None
+            else f", {100 * best['gain_over_current']:+.1f} % over the current design"
+        )
+    )
+    constraints = "; ".join(study["constraints"]) or "none"
+    return [
+        f"<h2>Design study: {study['designs']} designs, {study['feasible_designs']} feasible</h2>",
+        f'<p class="note">constraints: {escape(constraints)}; {escape(line)}.</p>',
+        f"<table><tr>{head}<th>non-dominated</th></tr>{rows}</table>",
+    ]
+
+
 def build_report(folder: str | Path) -> str:
     """The HTML page of the result folder ``folder`` (which holds a ``summary.json``)."""
     root = Path(folder)
@@ -249,6 +288,8 @@ def _page(root: Path, summary: dict[str, Any]) -> str:
         sections += _run_sections(summary)
     elif kind == "sweep":
         sections += _sweep_sections(summary)
+    elif kind == "study":
+        sections += _study_sections(summary)
     figures = sorted(root.glob("*.png"))
     if figures:
         sections.append(
