@@ -75,6 +75,8 @@ def test_one_state_diagram_gives_exactly_the_single_state_life(tmp_path, definit
     assert r.mean_sliding_speed == single["sliding"]["mean_speed"]
     assert r.mean_contact_pressure == single["wear"]["contact_pressure"]
     assert r.wear_rate == single["wear"]["wear_rate_m_per_s"]
+    for name in ("absorbed_mean_power", "generator_mean_power"):  # the study's energy
+        assert r.extras[name] == single["energy"][name]
 
 
 def test_diagram_period_is_converted_to_the_spectrum_period(tmp_path):
