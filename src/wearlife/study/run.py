@@ -15,6 +15,7 @@ from __future__ import annotations
 import csv
 import io
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -250,7 +251,7 @@ def run_study(
     overwrite: bool = False,
     progress: bool = True,
     force: bool = False,
-    announce=None,
+    announce: Callable[[str], None] | None = None,
 ) -> StudyOutcome:
     """Run every design's states, compute the metrics, write the study folder.
 
