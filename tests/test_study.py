@@ -331,3 +331,23 @@ def test_other_commands_read_the_case_without_its_study(tmp_path):
     plain = tmp_path / "plain.toml"
     plain.write_text(short_text(""))
     assert load_case(case).config == load_case(plain).config
+
+
+def test_form_without_a_feasible_point_is_not_converged_rather_than_a_crash():
+    # a design of the bundled study (preload pressure 2.911 MPa): openturns' optimiser finds no
+    # feasible point at this time and raises InvalidArgumentException (a TypeError in Python)
+    pytest.importorskip("openturns")
+    from wearlife.reliability.probabilistic import LifeFunction, _problem, form
+    from wearlife.study.run import load_study
+
+    design = load_study(EXAMPLES / "wec_sphere_study.toml").designs[8]
+    spec = design.case.config.reliability
+    assert spec.preload_pressure.mean == 2.911e6
+    life = LifeFunction(
+        sliding=0.34144932139184053,
+        sealed_sliding=8739884.430546038,
+        running_in_time=0.0,
+        phase_seed_cov=0.0,
+    )
+    result = form(_problem(life, spec), 2483.0001036649)
+    assert result["converged"] is False and result["probability"] is None

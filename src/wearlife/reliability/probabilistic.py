@@ -266,8 +266,8 @@ def form(problem: _Problem, t_hours: float) -> dict:
     }
     try:
         algo.run()
-    except RuntimeError:  # openturns reports a failed optimisation as RuntimeError
-        return failed
+    except (RuntimeError, TypeError):  # a failed optimisation: RuntimeError, or TypeError for
+        return failed  # openturns' InvalidArgumentException ("No feasible point found")
     res = algo.getResult()
     x_star = np.asarray(res.getPhysicalSpaceDesignPoint(), dtype=float)
     residual = abs(problem.log_life(x_star)[0] - level)
