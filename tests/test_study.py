@@ -351,3 +351,21 @@ def test_form_without_a_feasible_point_is_not_converged_rather_than_a_crash():
     )
     result = form(_problem(life, spec), 2483.0001036649)
     assert result["converged"] is False and result["probability"] is None
+
+
+def test_integer_and_switch_variables_keep_their_types(tmp_path):
+    from wearlife.study.run import load_study
+
+    case = tmp_path / "case.toml"
+    case.write_text(
+        short_text(
+            '[study]\n[study.variables]\n"sea_state.n_harmonics" = { values = [100, 200] }\n'
+            '"latching.enabled" = { values = [true, false] }\n'
+        )
+    )
+    designs = load_study(case).designs
+    assert len(designs) == 4  # the case's own (200, true) is one of the points
+    assert [d.current for d in designs] == [False, False, True, False]
+    for d in designs:
+        assert d.case.config.sea_state.n_harmonics == d.values["sea_state.n_harmonics"]
+        assert d.case.config.latching.enabled is d.values["latching.enabled"]

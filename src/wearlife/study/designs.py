@@ -30,7 +30,7 @@ from wearlife.config import LoadedCase, parse_case
 from wearlife.errors import InputError
 from wearlife.study.spec import StudySection, Variable
 
-Value = float | str | bool
+Value = bool | int | float | str
 
 
 @dataclass(frozen=True)

@@ -32,7 +32,14 @@ import re
 from dataclasses import dataclass
 from typing import Literal
 
-from pydantic import Field, ValidationError, field_validator, model_validator
+from pydantic import (
+    Field,
+    StrictBool,
+    StrictInt,
+    ValidationError,
+    field_validator,
+    model_validator,
+)
 
 from wearlife.config.base import FiniteFloat, Model, to_input_error
 from wearlife.errors import InputError
@@ -109,13 +116,13 @@ def parse_constraint(text: str) -> Constraint:
 class Variable(Model):
     """One design variable: a list of ``values`` or a range ``low``..``high`` (``count``)."""
 
-    values: list[FiniteFloat | str | bool] | None = Field(
+    values: list[StrictBool | StrictInt | FiniteFloat | str] | None = Field(
         None, min_length=1, description="the values the variable takes"
     )
     low: FiniteFloat | None = Field(None, description="lower end of the range")
     high: FiniteFloat | None = Field(None, description="upper end of the range")
     count: int | None = Field(None, ge=2, description="values of the range in a grid, >= 2")
-    linked: dict[str, list[FiniteFloat | str | bool]] = Field(
+    linked: dict[str, list[StrictBool | StrictInt | FiniteFloat | str]] = Field(
         {},
         description="further dotted keys set with the variable, one value per value of it",
     )
