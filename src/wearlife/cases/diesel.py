@@ -39,7 +39,7 @@ from wearlife.engine.cylinder_pressure import (
 from wearlife.engine.kinematics import CrankGeometry
 from wearlife.engine.ring_dynamics import GroovedRing
 from wearlife.engine.ring_pack_gas import RingPack
-from wearlife.errors import SimulationError
+from wearlife.errors import InputError, SimulationError
 from wearlife.plots import engine as plots
 from wearlife.results import CaseResult, annotate
 from wearlife.tribology.asperity_contact import AsperityContact
@@ -52,7 +52,7 @@ from wearlife.tribology.ring_film import RingFace
 from wearlife.tribology.viscosity import vogel_oil
 from wearlife.wear.fire_ring import DieselWear, wear_from_case
 from wearlife.wear.fire_ring_feedback import WearFeedback, wear_feedback
-from wearlife.wear.running_in import CycleWearIntegrals, integrals_of_cycle
+from wearlife.wear.running_in import CycleWearIntegrals, integrals_of_cycle, time_to_worn_width
 
 __all__ = ["KIND", "engine_from_config", "run", "simulate_speeds"]
 
@@ -369,6 +369,58 @@ def _model_form(
     return out
 
 
+def _life_interval(out: dict, wear: DieselWear, cfg: DieselCase, key: str) -> dict:
+    """Interval of the reported life and worn width: calibration inputs times model form.
+
+    The wear factor range [f_lo, f_hi] is ``model_form.worn_width_range`` over the case's own
+    new-face worn width after the hours: the 95 % Monte Carlo interval of the thesis's +-10 %
+    on the calibration inputs (eqs. 5.24-5.32) around both coefficient modes. Every input of
+    that interval scales the whole wear history W(t) by one factor f (the wear power, the
+    coefficients), so on the new face the life at f is the time at which the closed-form W(t)
+    reaches L/f (exact); the worn face's life is scaled by the same ratio
+    t_new(L/f)/t_new(L), and its worn width after the hours by f.
+    """
+    own = out["wear_after_hours"]["worn_width"]
+    lo_w, hi_w = out["model_form"]["worn_width_range"]
+    fb = out.get("feedback")
+    life = out["life_hours"] if fb is None else fb["life_hours"]
+    width = own if fb is None else fb["worn_width_after_hours"]
+    if own <= 0.0:
+        return {"factor": None, "worn_width_after_hours": [width, width], "hours": None}
+    factors = (lo_w / own, hi_w / own)
+    sw = next(w for w in wear.speeds if f"{w.speed_rpm:g}" == key)
+    limit = cfg.wear.worn_width_limit
+
+    def new_face_life(target: float) -> float | None:
+        try:
+            return time_to_worn_width(
+                target,
+                integrals=sw.integrals,
+                coefficients=sw.coefficients,
+                geometry=wear.geometry,
+                max_hours=cfg.wear.max_hours,
+            )
+        except InputError as exc:  # beyond the horizon: no life at this end
+            if exc.field != "limit":
+                raise
+            return None
+
+    hours = None
+    base = out["life_hours"]
+    if life is not None and base is not None:
+        ends = [new_face_life(limit / f) for f in (factors[1], factors[0])]
+        hours = [None if t is None else life * t / base for t in ends]
+    return {
+        "factor": list(factors),
+        "worn_width_after_hours": [width * factors[0], width * factors[1]],
+        "hours": hours,
+        "of": "worn face" if fb is not None else "new face",
+        "covers": "95 % Monte Carlo of the +-10 % calibration inputs around both coefficient "
+        "modes (average and per-speed rows); not the other inputs of "
+        "scripts/diesel_sensitivity.py",
+    }
+
+
 def _dataset(results: list[CycleResult]) -> xr.Dataset:
     names = {
         "cylinder_pressure": "cylinder_pressure",
@@ -417,6 +469,7 @@ def run(loaded: LoadedCase) -> CaseResult:
             speeds[key]["feedback"] = block
     for key, block in _model_form(loaded, results, wear, thesis_work).items():
         speeds[key]["model_form"] = block
+        speeds[key]["life_interval"] = _life_interval(speeds[key], wear, cfg, key)
     summary = {
         "case": {"kind": KIND, "name": cfg.case.name},
         "engine": {
@@ -438,6 +491,11 @@ def run(loaded: LoadedCase) -> CaseResult:
             "speeds.<rpm>.life_hours is the life to wear.worn_width_limit; "
             "speeds.<rpm>.wear_after_hours is the new face without feedback, the thesis's "
             "calibration history; a life_not_reached block says why where there is no life.",
+            "life_interval": "speeds.<rpm>.life_interval.hours: low and high end of the "
+            "life, the 95 % Monte Carlo interval of the +-10 % calibration inputs widened to "
+            "cover both coefficient modes (average and per-speed Table 4 rows); the other "
+            "uncertain inputs (lambda bounds, roughness, film temperature, oil supply, floor "
+            "share) are in scripts/diesel_sensitivity.py, not in this interval.",
             "blowby": "blowby_g_per_s: mean mass flow through the oil-ring gap into the "
             "crankcase, one cylinder; blowby_engine_g_per_s: all cylinders",
         },
@@ -481,7 +539,9 @@ def _table(speeds: dict[str, dict], cfg: DieselCase) -> list[tuple[str, float, f
     the stated hours is of the same model; "new face (calibration)" is the calibration
     history (the thesis's law on the new ring, no feedback). Where the limit is not reached,
     no life row but the reason in numbers: crown-tip depth where the wear stalls, film margin
-    lambda_min/lambda_h and the life at the floor rate (where the law has a floor).
+    lambda_min/lambda_h and the life at the floor rate (where the law has a floor). Below the
+    life its interval (``life_interval``: the 95 % calibration interval around both coefficient
+    modes).
     """
     pr = cfg.pressure
     w = cfg.wear
@@ -504,6 +564,9 @@ def _table(speeds: dict[str, dict], cfg: DieselCase) -> list[tuple[str, float, f
         )
         if life is not None:
             rows.append((f"{rpm} rpm life to {limit_mm:g} mm worn width, {model} [h]", life, None))
+            for end, t in zip(("low", "high"), out["life_interval"]["hours"] or (), strict=True):
+                if t is not None:
+                    rows.append((f"{rpm} rpm life, {end} end of interval [h]", t, None))
         else:
             if fb is None:
                 rows.append(
