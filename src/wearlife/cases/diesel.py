@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import warnings
 
 import numpy as np
 import xarray as xr
@@ -50,7 +51,7 @@ from wearlife.tribology.mixed_friction import (
 )
 from wearlife.tribology.ring_film import RingFace
 from wearlife.tribology.viscosity import vogel_oil
-from wearlife.wear.fire_ring import DieselWear, wear_from_case
+from wearlife.wear.fire_ring import DieselWear, PerSpeedTrendWarning, wear_from_case
 from wearlife.wear.fire_ring_feedback import WearFeedback, wear_feedback
 from wearlife.wear.running_in import CycleWearIntegrals, integrals_of_cycle, time_to_worn_width
 
@@ -351,9 +352,11 @@ def _model_form(
     other = "per_speed" if cfg.wear.coefficients == "average" else "average"
     alt_cfg = cfg.model_copy(update={"wear": cfg.wear.model_copy(update={"coefficients": other})})
     calibrated_on = None if cfg.lubrication.friction_model == "thesis" else thesis_work
-    alt = wear_from_case(
-        alt_cfg, results, loaded.resolve, calibrated_on=calibrated_on, uncertainty=False
-    )
+    with warnings.catch_warnings():  # the other mode is a comparison here, not the result
+        warnings.simplefilter("ignore", PerSpeedTrendWarning)
+        alt = wear_from_case(
+            alt_cfg, results, loaded.resolve, calibrated_on=calibrated_on, uncertainty=False
+        )
     out = {}
     for key, block in wear.summary["speeds"].items():
         own = block["wear_after_hours"]["worn_width"]

@@ -12,7 +12,9 @@ uncertainty of alpha, beta, gamma and of the wear (eqs. 5.24-5.32).
 
 from __future__ import annotations
 
+import itertools
 import math
+import warnings
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Protocol
@@ -53,9 +55,11 @@ __all__ = [
     "TABLE4_AVERAGE",
     "CycleLike",
     "DieselWear",
+    "PerSpeedTrendWarning",
     "average_coefficients",
     "coefficient_table",
     "diesel_wear",
+    "per_speed_trend",
     "ring_geometry",
     "wear_from_case",
 ]
@@ -274,6 +278,70 @@ def _recalibration(
     return out, report
 
 
+class PerSpeedTrendWarning(UserWarning):
+    """Per-speed coefficients give a steady wear rate that does not fall with speed."""
+
+
+def per_speed_trend(
+    per_speed: Mapping[float, RunningInCoefficients],
+    integrals: Mapping[float, CycleWearIntegrals],
+    geometry: RingGeometry,
+) -> dict:
+    """Steady rates of the per-speed coefficient sets and what a falling trend needs.
+
+    Each per-speed set was fitted to the measured steady rate at its speed,
+    :math:`c_i = \\gamma_i \\bar P_{w,i}/(\\pi D_r T_r)` (the thesis's eq. 5.23), and the
+    measured rates fall with speed (the thesis's Fig. 5.8). On this model's wear power
+    :math:`\\bar P_{w,i}` the rate falls from speed i to the next only if
+    :math:`\\bar P_{w,i}/\\bar P_{w,i+1} > \\gamma_{i+1}/\\gamma_i`. Per step the wear-power
+    ratio the model has, the ratio the coefficients need, and whether the rate falls.
+    """
+    speeds = sorted(integrals)
+    rate = {
+        n: per_speed[n].gamma * integrals[n].mean_wear_power / geometry.face_area for n in speeds
+    }
+    steps = []
+    for a, b in itertools.pairwise(speeds):
+        pa, pb = integrals[a].mean_wear_power, integrals[b].mean_wear_power
+        steps.append(
+            {
+                "speeds_rpm": [a, b],
+                "wear_power_ratio": pa / pb if pb > 0.0 else None,
+                "needed_ratio": per_speed[b].gamma / per_speed[a].gamma
+                if per_speed[a].gamma > 0.0
+                else None,
+                "falls": bool(rate[b] < rate[a]),
+            }
+        )
+    return {
+        "steady_rate_m_per_h": {f"{n:g}": rate[n] * SECONDS_PER_HOUR for n in speeds},
+        "steps": steps,
+        "falls_with_speed": all(s["falls"] for s in steps),
+    }
+
+
+def _warn_per_speed(trend: dict) -> None:
+    """:class:`PerSpeedTrendWarning` when the per-speed steady rate does not fall with speed."""
+    if trend["falls_with_speed"]:
+        return
+    rates = " / ".join(f"{r * 1e9:.3g}" for r in trend["steady_rate_m_per_h"].values())
+    bad = [s for s in trend["steps"] if not s["falls"]]
+    detail = "; ".join(
+        f"{s['speeds_rpm'][0]:g} -> {s['speeds_rpm'][1]:g} rpm: wear power falls "
+        f"x{s['wear_power_ratio']:.3g}, the gamma rows need more than x{s['needed_ratio']:.3g}"
+        for s in bad
+        if s["wear_power_ratio"] is not None and s["needed_ratio"] is not None
+    )
+    warnings.warn(
+        f"per-speed coefficients: the steady wear rate ({rates} nm/h over the speeds) does not "
+        "fall with speed as the measured rates they were fitted to do; this model's friction "
+        f"work falls too slowly ({detail}); coefficients = 'average' is the thesis's own "
+        "evaluation (docs/diesel.md, per-speed coefficients)",
+        PerSpeedTrendWarning,
+        stacklevel=3,
+    )
+
+
 def diesel_wear(
     cycles: Iterable[CycleLike],
     *,
@@ -366,6 +434,9 @@ def diesel_wear(
         per_speed, recalibration = _recalibration(
             speeds, per_speed, calibrated_on, integrals, geometry
         )
+    trend = per_speed_trend(per_speed, integrals, geometry) if len(speeds) > 1 else None
+    if mode == "per_speed" and trend is not None:
+        _warn_per_speed(trend)
     if mode == "average":  # over the whole table given, else over the speeds' own sets
         source = coefficients if histories is None and recalibration is None else per_speed
         used = dict.fromkeys(speeds, average_coefficients(source))
@@ -447,6 +518,8 @@ def diesel_wear(
         "coefficient_table": coefficient_table(per_speed),
         "table4": coefficient_table(TABLE4),
     }
+    if trend is not None:
+        summary["per_speed_trend"] = trend
     if recalibration is not None:
         summary["recalibration"] = recalibration
     return DieselWear(
