@@ -53,7 +53,8 @@ from wearlife.tribology.ring_film import RingFace
 from wearlife.tribology.viscosity import vogel_oil
 from wearlife.wear.fire_ring import DieselWear, PerSpeedTrendWarning, wear_from_case
 from wearlife.wear.fire_ring_feedback import WearFeedback, wear_feedback
-from wearlife.wear.running_in import CycleWearIntegrals, integrals_of_cycle, time_to_worn_width
+from wearlife.wear.mixed_regime_wear import wear_integrals
+from wearlife.wear.running_in import CycleWearIntegrals, time_to_worn_width
 
 __all__ = ["KIND", "engine_from_config", "run", "simulate_speeds"]
 
@@ -175,13 +176,17 @@ def ring_wear(
     """Fire-ring wear of the simulated cycles (thesis ch. 5 law, ``[wear]``).
 
     Returns the no-feedback wear, the feedback wear (None without ``[wear] feedback``) and the
-    thesis-rule friction work of the same cycles, the work Table 4 was calibrated on.
+    thesis-rule wear-active friction work of the same cycles, the work Table 4 is applied to
+    (under the continuous law its metal-contact part, :func:`wearlife.wear.mixed_regime_wear.
+    wear_integrals`).
     """
     cfg: DieselCase = loaded.config
     lam_h = cfg.lubrication.lambda_hydrodynamic
     thesis_work = {
-        r.speed_rpm: integrals_of_cycle(
-            with_friction_model(r, engine, "thesis"), lambda_hydrodynamic=lam_h
+        r.speed_rpm: wear_integrals(
+            with_friction_model(r, engine, "thesis"),
+            wear_law=cfg.wear.wear_law,
+            lambda_hydrodynamic=lam_h,
         )
         for r in results
     }

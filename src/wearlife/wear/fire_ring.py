@@ -31,14 +31,17 @@ from wearlife.wear.calibration import (
     recalibrate,
     schneider_from_coefficients,
 )
-from wearlife.wear.mixed_regime_wear import WEAR_LAWS, worn_width_rate_continuous
+from wearlife.wear.mixed_regime_wear import (
+    WEAR_LAWS,
+    wear_integrals,
+    worn_width_rate_continuous,
+)
 from wearlife.wear.running_in import (
     LAMBDA_HYDRODYNAMIC,
     CycleWearIntegrals,
     RingGeometry,
     RunningInCoefficients,
     accumulated_worn_width,
-    integrals_of_cycle,
     mean_worn_width_rate,
     time_to_worn_width,
     wear_friction,
@@ -327,8 +330,8 @@ def _warn_per_speed(trend: dict) -> None:
     rates = " / ".join(f"{r * 1e9:.3g}" for r in trend["steady_rate_m_per_h"].values())
     bad = [s for s in trend["steps"] if not s["falls"]]
     detail = "; ".join(
-        f"{s['speeds_rpm'][0]:g} -> {s['speeds_rpm'][1]:g} rpm: wear power falls "
-        f"x{s['wear_power_ratio']:.3g}, the gamma rows need more than x{s['needed_ratio']:.3g}"
+        f"{s['speeds_rpm'][0]:g} -> {s['speeds_rpm'][1]:g} rpm: wear power ratio "
+        f"{s['wear_power_ratio']:.3g}, the gamma rows need more than {s['needed_ratio']:.3g}"
         for s in bad
         if s["wear_power_ratio"] is not None and s["needed_ratio"] is not None
     )
@@ -415,7 +418,9 @@ def diesel_wear(
     if not cycles:
         raise InputError("cycles", [], "need at least one simulated cycle")
     integrals = {
-        float(c.speed_rpm): integrals_of_cycle(c, lambda_hydrodynamic=lambda_hydrodynamic)
+        float(c.speed_rpm): wear_integrals(
+            c, wear_law=wear_law, lambda_hydrodynamic=lambda_hydrodynamic
+        )
         for c in cycles
     }
     speeds = list(integrals)

@@ -185,7 +185,7 @@ def wear_feedback(
     out = []
     for i, new in enumerate(results):
         sw = by_speed[float(new.speed_rpm)]
-        power_new = integrals_of_cycle(new, lambda_hydrodynamic=lam_h).mean_wear_power
+        power_new = sw.integrals.mean_wear_power
         contact_new = contact_power(new)
 
         def node(

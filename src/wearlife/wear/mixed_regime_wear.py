@@ -40,11 +40,54 @@ from __future__ import annotations
 import numpy as np
 
 from wearlife.errors import InputError, check_nonnegative
+from wearlife.wear.running_in import (
+    CycleWearIntegrals,
+    cycle_period,
+    cycle_wear_integrals,
+    integrals_of_cycle,
+)
 
-__all__ = ["WEAR_LAWS", "contact_power", "steady_power", "worn_width_rate_continuous"]
+__all__ = [
+    "WEAR_LAWS",
+    "contact_power",
+    "steady_power",
+    "wear_integrals",
+    "worn_width_rate_continuous",
+]
 
 #: ``[wear] wear_law`` values.
 WEAR_LAWS = ("continuous", "thesis")
+
+
+def wear_integrals(
+    cycle: object, *, wear_law: str, lambda_hydrodynamic: float
+) -> CycleWearIntegrals:
+    """Wear-active friction work of one cycle under ``wear_law``.
+
+    ``thesis``: the whole friction force while :math:`\\lambda < \\lambda_h` (the thesis's
+    eq. 5.14 as printed, :func:`wearlife.wear.running_in.integrals_of_cycle`).
+    ``continuous``: only its metal-contact part, the boundary friction :math:`F_b` (thesis
+    rule: :math:`\\alpha(\\lambda) f_b F_n`; load sharing: :math:`f_b W_a`), where the
+    record has one. The film's viscous shear :math:`(1 - \\alpha) F_{hyd}` removes no metal
+    (the thesis's eq. 5.15 and its assumption that wear occurs only where the film breaks
+    down), yet the printed law charges it as wear work wherever :math:`\\lambda < \\lambda_h`:
+    a starved film that stays just below :math:`\\lambda_h` over the whole stroke (a 1 um oil
+    layer, :math:`\\lambda \\approx 4.8`) then wears the ring by its shear at full piston
+    speed. On a fully flooded film the two differ by the shear near the reversals only
+    (< 0.3 % on the bundled case).
+    """
+    if wear_law not in WEAR_LAWS:
+        raise InputError("wear.wear_law", wear_law, f"must be one of {WEAR_LAWS}")
+    if wear_law == "thesis" or not hasattr(cycle, "boundary_friction"):
+        return integrals_of_cycle(cycle, lambda_hydrodynamic=lambda_hydrodynamic)
+    return cycle_wear_integrals(
+        time=cycle.time,
+        piston_velocity=cycle.piston_velocity,
+        friction_force=cycle.boundary_friction,
+        film_parameter=cycle.film_parameter,
+        period=cycle_period(cycle.speed_rpm),
+        lambda_hydrodynamic=lambda_hydrodynamic,
+    )
 
 
 def contact_power(cycle: object) -> float:
