@@ -3,7 +3,9 @@
 import dataclasses
 import json
 import math
+import warnings
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -13,8 +15,16 @@ from synthetic_cycle import synthetic_fire_ring_cycle
 from wearlife.cli import main
 from wearlife.constants import SECONDS_PER_HOUR
 from wearlife.errors import InputError
-from wearlife.wear.fire_ring import TABLE4, TABLE4_AVERAGE, coefficient_table, diesel_wear
-from wearlife.wear.running_in import mean_worn_width_rate
+from wearlife.wear.fire_ring import (
+    FIRE_RING,
+    TABLE4,
+    TABLE4_AVERAGE,
+    PerSpeedTrendWarning,
+    coefficient_table,
+    diesel_wear,
+    per_speed_trend,
+)
+from wearlife.wear.running_in import RunningInCoefficients, mean_worn_width_rate
 
 CASE = Path(__file__).resolve().parents[1] / "examples" / "diesel_12l.toml"
 PEAKS = {1200: 8.5e6, 1500: 7.6e6, 1800: 5.53e6, 2100: 4.2e6}
@@ -295,3 +305,32 @@ def test_thesis_law_with_feedback_gives_the_reason_not_inf(tmp_path, capsys):
         assert 0.0 < why["saturation_depth"] < 14e-6  # inside the crown
         assert why["floor_rate_life_hours"] is None  # the thesis's law has no floor
         assert f"{n} rpm no life: wear stalls at depth [um]" in printed
+
+
+def test_per_speed_trend_falls_only_where_the_work_falls_faster_than_gamma_rises():
+    """Steady rate c_i = gamma_i P_i / (pi D T): it falls from one speed to the next exactly
+    when P_i / P_{i+1} > gamma_{i+1} / gamma_i."""
+    coef = {
+        n: RunningInCoefficients(alpha=1e-16, beta=1e-7, gamma=g)
+        for n, g in ((1200.0, 1.0e-16), (1500.0, 2.0e-16), (1800.0, 3.0e-16))
+    }
+    power = {1200.0: 100.0, 1500.0: 40.0, 1800.0: 30.0}  # falls x2.5 (> x2), then x1.33 (< x1.5)
+    work = {n: SimpleNamespace(mean_wear_power=p) for n, p in power.items()}
+    trend = per_speed_trend(coef, work, FIRE_RING)
+    for n, rate in trend["steady_rate_m_per_h"].items():
+        c = coef[float(n)].gamma * power[float(n)] / FIRE_RING.face_area * SECONDS_PER_HOUR
+        assert rate == pytest.approx(c)
+    assert [s["falls"] for s in trend["steps"]] == [True, False]
+    assert [s["wear_power_ratio"] for s in trend["steps"]] == pytest.approx([2.5, 4.0 / 3.0])
+    assert [s["needed_ratio"] for s in trend["steps"]] == pytest.approx([2.0, 1.5])
+    assert trend["falls_with_speed"] is False
+
+
+def test_per_speed_mode_warns_when_its_steady_rate_does_not_fall(cycles):
+    with pytest.warns(PerSpeedTrendWarning, match="does not fall with speed"):
+        wear = diesel_wear(cycles, mode="per_speed", samples=200)
+    assert wear.summary["per_speed_trend"]["falls_with_speed"] is False
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", PerSpeedTrendWarning)
+        average = diesel_wear(cycles, mode="average", samples=200)  # the thesis's evaluation
+    assert average.summary["per_speed_trend"] == wear.summary["per_speed_trend"]

@@ -11,7 +11,9 @@ from shared_reference import reference
 from wearlife.cases.diesel import engine_from_config
 from wearlife.cli import main
 from wearlife.config import load_case
+from wearlife.constants import SECONDS_PER_HOUR
 from wearlife.engine.cylinder_pressure import fit_wiebe, synthetic_pressure
+from wearlife.wear.running_in import worn_width_closed_form
 
 CASE = Path(__file__).resolve().parents[1] / "examples" / "diesel_12l.toml"
 KEYS = {
@@ -123,6 +125,48 @@ def test_per_speed_rows_need_a_friction_work_that_falls_faster_than_gamma_rises(
         contact["1200"]["boundary_friction_power_W"] / contact["2100"]["boundary_friction_power_W"]
     )
     assert thesis_fall < gamma_rise < contact_fall
+
+
+def test_per_speed_trend_of_the_bundled_case(run_dir):
+    """The per-speed rows on this friction work: the steady rate does not fall from 1200 to
+    1500 rpm nor from 1800 to 2100 rpm (work ratio below the gamma ratio each needs)."""
+    trend = json.loads((run_dir / "summary.json").read_text())["wear"]["per_speed_trend"]
+    for step in trend["steps"]:
+        assert step["falls"] == (step["wear_power_ratio"] > step["needed_ratio"])
+    assert [s["falls"] for s in trend["steps"]] == [False, True, False]
+    assert trend["falls_with_speed"] is False
+
+
+def test_life_interval_brackets_the_life_and_scales_the_whole_history(run_dir):
+    """speeds.<rpm>.life_interval: the wear factor range covers both coefficient modes; at the
+    ends the new face's closed-form history scaled by the factor reaches the limit."""
+    summary = json.loads((run_dir / "summary.json").read_text())
+    limit = summary["wear"]["worn_width_limit"]
+    area = math.pi * summary["wear"]["ring"]["diameter"] * summary["wear"]["ring"]["thickness"]
+    for block in summary["speeds"].values():
+        iv = block["life_interval"]
+        lo_f, hi_f = iv["factor"]
+        assert lo_f < 1.0 < hi_f
+        own = block["wear_after_hours"]["worn_width"]
+        for width in block["model_form"]["coefficients"].values():
+            assert lo_f * own <= width * (1.0 + 1e-12) and width <= hi_f * own * (1.0 + 1e-12)
+        life = block["feedback"]["life_hours"]
+        lo, hi = iv["hours"]
+        assert lo < life < hi
+        width = block["feedback"]["worn_width_after_hours"]
+        assert iv["worn_width_after_hours"] == pytest.approx([lo_f * width, hi_f * width])
+        for end, factor in ((lo, hi_f), (hi, lo_f)):
+            t_new = end / life * block["life_hours"] * SECONDS_PER_HOUR
+            history = worn_width_closed_form(
+                t_new,
+                alpha=block["alpha"],
+                beta=block["beta"],
+                gamma=block["gamma"],
+                mean_wear_power=block["cycle"]["mean_wear_power"],
+                mean_sliding_speed=block["cycle"]["mean_piston_speed"],
+                face_area=area,
+            )
+            assert factor * history == pytest.approx(limit, rel=1e-6)
 
 
 def test_timeseries_and_figures(run_dir):

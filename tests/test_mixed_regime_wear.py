@@ -9,13 +9,16 @@ import pytest
 from wearlife.constants import SECONDS_PER_HOUR
 from wearlife.errors import InputError
 from wearlife.wear.mixed_regime_wear import (
+    WEAR_LAWS,
     contact_power,
     steady_power,
+    wear_integrals,
     worn_width_rate_continuous,
 )
 from wearlife.wear.running_in import (
     RingGeometry,
     RunningInCoefficients,
+    integrals_of_cycle,
     worn_width_closed_form,
     worn_width_rate_over_cycle,
 )
@@ -146,3 +149,37 @@ def test_wear_that_stalls_without_a_floor_and_goes_on_at_the_floor_rate_with_one
     np.testing.assert_allclose(rate, excess / RING.face_area + phi * c, rtol=2e-3)
     # the life lies between the floor-only and the full-rate bounds
     assert 0.1e-3 / c / 3600 < cont.life_hours < 0.1e-3 / (phi * c) / 3600
+
+
+def test_wear_work_of_the_continuous_law_is_the_metal_contact_part():
+    """A starved film just below lambda_h over the whole stroke (lambda 4.8): the printed law
+    charges the film's viscous shear as wear work, the continuous law only the boundary
+    friction. Closed forms for U = 10 sin(theta): mean |U| = 20/pi, mean U^2 = 50."""
+    n = 1440
+    theta = np.linspace(0.0, 4.0 * np.pi, n, endpoint=False)
+    u = 10.0 * np.sin(theta)
+    fb = -np.sign(u) * 0.1 * 2000.0 * (5.0 - 4.8) / 4.0  # 10 N of metal contact
+    cycle = SimpleNamespace(
+        time=np.linspace(0.0, 0.1, n, endpoint=False),  # one cycle at 1200 rpm
+        piston_velocity=u,
+        friction_force=fb - 5.0 * u,  # contact plus viscous shear
+        boundary_friction=fb,
+        film_parameter=np.full(n, 4.8),
+        speed_rpm=1200.0,
+    )
+    contact = wear_integrals(cycle, wear_law="continuous", lambda_hydrodynamic=5.0)
+    printed = wear_integrals(cycle, wear_law="thesis", lambda_hydrodynamic=5.0)
+    assert contact.mean_wear_power == pytest.approx(10.0 * 20.0 / math.pi, rel=2e-5)
+    assert printed.mean_wear_power == pytest.approx(10.0 * 20.0 / math.pi + 5.0 * 50.0, rel=2e-5)
+    assert printed.mean_wear_power == pytest.approx(integrals_of_cycle(cycle).mean_wear_power)
+    # above lambda_h neither law wears
+    lifted = SimpleNamespace(**{**vars(cycle), "film_parameter": np.full(n, 5.2)})
+    for law in WEAR_LAWS:
+        assert wear_integrals(lifted, wear_law=law, lambda_hydrodynamic=5.0).wear_work == 0.0
+    # a record without a boundary friction keeps the printed law
+    plain = SimpleNamespace(**{k: v for k, v in vars(cycle).items() if k != "boundary_friction"})
+    assert wear_integrals(
+        plain, wear_law="continuous", lambda_hydrodynamic=5.0
+    ).mean_wear_power == pytest.approx(printed.mean_wear_power)
+    with pytest.raises(InputError, match=r"wear\.wear_law"):
+        wear_integrals(cycle, wear_law="archard", lambda_hydrodynamic=5.0)
