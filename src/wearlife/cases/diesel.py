@@ -572,7 +572,8 @@ def _table(speeds: dict[str, dict], cfg: DieselCase) -> list[tuple[str, float, f
         )
         if life is not None:
             rows.append((f"{rpm} rpm life to {limit_mm:g} mm worn width, {model} [h]", life, None))
-            for end, t in zip(("low", "high"), out["life_interval"]["hours"] or (), strict=True):
+            ends = out["life_interval"]["hours"] or (None, None)
+            for end, t in zip(("low", "high"), ends, strict=True):
                 if t is not None:
                     rows.append((f"{rpm} rpm life, {end} end of interval [h]", t, None))
         else:
