@@ -393,8 +393,14 @@ def _life_interval(out: dict, wear: DieselWear, cfg: DieselCase, key: str) -> di
     fb = out.get("feedback")
     life = out["life_hours"] if fb is None else fb["life_hours"]
     width = own if fb is None else fb["worn_width_after_hours"]
+    covers = {
+        "of": "worn face" if fb is not None else "new face",
+        "covers": "95 % Monte Carlo of the +-10 % calibration inputs around both coefficient "
+        "modes (average and per-speed rows); not the other inputs of "
+        "scripts/diesel_sensitivity.py",
+    }
     if own <= 0.0:
-        return {"factor": None, "worn_width_after_hours": [width, width], "hours": None}
+        return {"factor": None, "worn_width_after_hours": [width, width], "hours": None, **covers}
     factors = (lo_w / own, hi_w / own)
     sw = next(w for w in wear.speeds if f"{w.speed_rpm:g}" == key)
     limit = cfg.wear.worn_width_limit
@@ -422,10 +428,7 @@ def _life_interval(out: dict, wear: DieselWear, cfg: DieselCase, key: str) -> di
         "factor": list(factors),
         "worn_width_after_hours": [width * factors[0], width * factors[1]],
         "hours": hours,
-        "of": "worn face" if fb is not None else "new face",
-        "covers": "95 % Monte Carlo of the +-10 % calibration inputs around both coefficient "
-        "modes (average and per-speed rows); not the other inputs of "
-        "scripts/diesel_sensitivity.py",
+        **covers,
     }
 
 
