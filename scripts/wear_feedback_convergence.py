@@ -19,7 +19,7 @@ from wearlife.config import load_case
 from wearlife.engine.cycle import simulate_cycle, with_friction_model
 from wearlife.wear.fire_ring import wear_from_case
 from wearlife.wear.fire_ring_feedback import wear_feedback
-from wearlife.wear.running_in import integrals_of_cycle
+from wearlife.wear.mixed_regime_wear import wear_integrals
 
 CASE = Path(__file__).resolve().parents[1] / "examples" / "diesel_12l.toml"
 
@@ -42,8 +42,10 @@ def feedback_widths(loaded, model: str, halve: bool) -> tuple[dict, dict, float]
     engine, inputs, results = simulate(loaded)
     lam_h = cfg.lubrication.lambda_hydrodynamic
     thesis = {
-        r.speed_rpm: integrals_of_cycle(
-            with_friction_model(r, engine, "thesis"), lambda_hydrodynamic=lam_h
+        r.speed_rpm: wear_integrals(
+            with_friction_model(r, engine, "thesis"),
+            wear_law=cfg.wear.wear_law,
+            lambda_hydrodynamic=lam_h,
         )
         for r in results
     }
