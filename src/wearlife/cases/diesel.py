@@ -382,11 +382,12 @@ def _life_interval(out: dict, wear: DieselWear, cfg: DieselCase, key: str) -> di
 
     The wear factor range [f_lo, f_hi] is ``model_form.worn_width_range`` over the case's own
     new-face worn width after the hours: the 95 % Monte Carlo interval of the thesis's +-10 %
-    on the calibration inputs (eqs. 5.24-5.32) around both coefficient modes. Every input of
-    that interval scales the whole wear history W(t) by one factor f (the wear power, the
-    coefficients), so on the new face the life at f is the time at which the closed-form W(t)
-    reaches L/f (exact); the worn face's life is scaled by the same ratio
-    t_new(L/f)/t_new(L), and its worn width after the hours by f.
+    on the calibration inputs (eqs. 5.24-5.32) around both coefficient modes. The interval is
+    applied as one factor f on the whole wear history W(t), as the wear power and alpha,
+    gamma scale it (beta's share, which moves the running-in time instead, is carried the
+    same way): on the new face the life at f is the time at which the closed-form W(t)
+    reaches L/f; the worn face's life is scaled by the same ratio t_new(L/f)/t_new(L), and
+    its worn width after the hours by f.
     """
     own = out["wear_after_hours"]["worn_width"]
     lo_w, hi_w = out["model_form"]["worn_width_range"]

@@ -406,7 +406,8 @@ def diesel_wear(
         How the rate over one cycle is spread (:mod:`wearlife.wear.mixed_regime_wear`):
         ``continuous`` on the asperity contact plus a floor share ``floor_share``, ``thesis``
         on the friction work while :math:`\\lambda < \\lambda_h`. Both give the same cycle
-        mean, hence the same worn width and life on the new face.
+        mean of their wear-active work (:func:`wearlife.wear.mixed_regime_wear.
+        wear_integrals`: the continuous law's is the metal-contact part only).
     floor_share : float
         Film-independent share :math:`\\phi` of the steady rate (continuous law) [-].
     """

@@ -18,7 +18,9 @@ calibration but splits the steady rate in two parts:
   (abrasive wear by particles carried in the oil, corrosive wear by acid condensate).
 
 Calibration. On the new face both parts together reproduce the thesis's measured steady rate
-:math:`c`, i.e. the thesis's law on the new face's wear-active power :math:`\\bar P_w(0)`.
+:math:`c`, i.e. the thesis's law on the new face's wear-active power :math:`\\bar P_w(0)`,
+here the power of the friction's metal-contact part (:func:`wear_integrals`: the film's
+viscous shear wears nothing).
 On a face worn to depth :math:`d` the power of the steady term is
 
 .. math:: \\bar P_s(d) = \\bar P_w(0)\\left[\\phi + (1 - \\phi)
@@ -29,7 +31,8 @@ at least :math:`\\phi c` on any worn face, and follows the asperity contact in b
 running-in term :math:`\\alpha e^{-\\beta S}` stays on :math:`\\bar P_w(0)`: it was fitted to
 rings whose face edges wore away as they ran in, so it already contains that change of
 geometry (:mod:`wearlife.wear.worn_profile`). Without feedback the continuous law is the
-thesis's law: the same worn width and life.
+thesis's law on the metal-contact work (on the bundled, fully flooded case within 0.3 % of
+the printed law's work).
 
 :math:`\\phi` is not in the thesis (its Table 4 gives one steady coefficient); 0.5 is an
 assumption, varied in the sensitivity table (``scripts/diesel_sensitivity.py``).
