@@ -315,9 +315,11 @@ def _friction_models(
             w = wear
         else:
             calibrated_on = None if model == "thesis" else thesis_work
-            w = wear_from_case(
-                cfg, cycles, loaded.resolve, calibrated_on=calibrated_on, uncertainty=False
-            )
+            with warnings.catch_warnings():  # a comparison: the case's own run has warned
+                warnings.simplefilter("ignore", PerSpeedTrendWarning)
+                w = wear_from_case(
+                    cfg, cycles, loaded.resolve, calibrated_on=calibrated_on, uncertainty=False
+                )
         block = {}
         for c, sw in zip(cycles, w.speeds, strict=True):
             s = w.summary["speeds"][f"{c.speed_rpm:g}"]

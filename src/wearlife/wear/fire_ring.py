@@ -339,7 +339,7 @@ def _warn_per_speed(trend: dict) -> None:
         f"per-speed coefficients: the steady wear rate ({rates} nm/h over the speeds) does not "
         "fall with speed as the measured rates they were fitted to do; this model's friction "
         f"work falls too slowly ({detail}); coefficients = 'average' is the thesis's own "
-        "evaluation (docs/diesel.md, per-speed coefficients)",
+        "evaluation (docs/diesel.md, section 3.3)",
         PerSpeedTrendWarning,
         stacklevel=3,
     )
