@@ -12,7 +12,9 @@ uncertainty of alpha, beta, gamma and of the wear (eqs. 5.24-5.32).
 
 from __future__ import annotations
 
+import itertools
 import math
+import warnings
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Protocol
@@ -28,14 +30,17 @@ from wearlife.wear.calibration import (
     recalibrate,
     schneider_from_coefficients,
 )
-from wearlife.wear.mixed_regime_wear import WEAR_LAWS, worn_width_rate_continuous
+from wearlife.wear.mixed_regime_wear import (
+    WEAR_LAWS,
+    wear_integrals,
+    worn_width_rate_continuous,
+)
 from wearlife.wear.running_in import (
     LAMBDA_HYDRODYNAMIC,
     CycleWearIntegrals,
     RingGeometry,
     RunningInCoefficients,
     accumulated_worn_width,
-    integrals_of_cycle,
     mean_worn_width_rate,
     time_to_worn_width,
     wear_friction,
@@ -52,9 +57,11 @@ __all__ = [
     "TABLE4_AVERAGE",
     "CycleLike",
     "DieselWear",
+    "PerSpeedTrendWarning",
     "average_coefficients",
     "coefficient_table",
     "diesel_wear",
+    "per_speed_trend",
     "ring_geometry",
     "wear_from_case",
 ]
@@ -261,6 +268,70 @@ def _recalibration(
     return out, report
 
 
+class PerSpeedTrendWarning(UserWarning):
+    """Per-speed coefficients give a steady wear rate that does not fall with speed."""
+
+
+def per_speed_trend(
+    per_speed: Mapping[float, RunningInCoefficients],
+    integrals: Mapping[float, CycleWearIntegrals],
+    geometry: RingGeometry,
+) -> dict:
+    """Steady rates of the per-speed coefficient sets and what a falling trend needs.
+
+    Each per-speed set was fitted to the measured steady rate at its speed,
+    :math:`c_i = \\gamma_i \\bar P_{w,i}/(\\pi D_r T_r)` (the thesis's eq. 5.23), and the
+    measured rates fall with speed (the thesis's Fig. 5.8). On this model's wear power
+    :math:`\\bar P_{w,i}` the rate falls from speed i to the next only if
+    :math:`\\bar P_{w,i}/\\bar P_{w,i+1} > \\gamma_{i+1}/\\gamma_i`. Per step the wear-power
+    ratio the model has, the ratio the coefficients need, and whether the rate falls.
+    """
+    speeds = sorted(integrals)
+    rate = {
+        n: per_speed[n].gamma * integrals[n].mean_wear_power / geometry.face_area for n in speeds
+    }
+    steps = []
+    for a, b in itertools.pairwise(speeds):
+        pa, pb = integrals[a].mean_wear_power, integrals[b].mean_wear_power
+        steps.append(
+            {
+                "speeds_rpm": [a, b],
+                "wear_power_ratio": pa / pb if pb > 0.0 else None,
+                "needed_ratio": per_speed[b].gamma / per_speed[a].gamma
+                if per_speed[a].gamma > 0.0
+                else None,
+                "falls": bool(rate[b] < rate[a]),
+            }
+        )
+    return {
+        "steady_rate_m_per_h": {f"{n:g}": rate[n] * SECONDS_PER_HOUR for n in speeds},
+        "steps": steps,
+        "falls_with_speed": all(s["falls"] for s in steps),
+    }
+
+
+def _warn_per_speed(trend: dict) -> None:
+    """:class:`PerSpeedTrendWarning` when the per-speed steady rate does not fall with speed."""
+    if trend["falls_with_speed"]:
+        return
+    rates = " / ".join(f"{r * 1e9:.3g}" for r in trend["steady_rate_m_per_h"].values())
+    bad = [s for s in trend["steps"] if not s["falls"]]
+    detail = "; ".join(
+        f"{s['speeds_rpm'][0]:g} -> {s['speeds_rpm'][1]:g} rpm: wear power ratio "
+        f"{s['wear_power_ratio']:.3g}, the gamma rows need more than {s['needed_ratio']:.3g}"
+        for s in bad
+        if s["wear_power_ratio"] is not None and s["needed_ratio"] is not None
+    )
+    warnings.warn(
+        f"per-speed coefficients: the steady wear rate ({rates} nm/h over the speeds) does not "
+        "fall with speed as the measured rates they were fitted to do; this model's friction "
+        f"work falls too slowly ({detail}); coefficients = 'average' is the thesis's own "
+        "evaluation (docs/diesel.md, section 3.3)",
+        PerSpeedTrendWarning,
+        stacklevel=3,
+    )
+
+
 def diesel_wear(
     cycles: Iterable[CycleLike],
     *,
@@ -322,7 +393,8 @@ def diesel_wear(
         How the rate over one cycle is spread (:mod:`wearlife.wear.mixed_regime_wear`):
         ``continuous`` on the asperity contact plus a floor share ``floor_share``, ``thesis``
         on the friction work while :math:`\\lambda < \\lambda_h`. Both give the same cycle
-        mean, hence the same worn width and life on the new face.
+        mean of their wear-active work (:func:`wearlife.wear.mixed_regime_wear.
+        wear_integrals`: the continuous law's is the metal-contact part only).
     floor_share : float
         Film-independent share :math:`\\phi` of the steady rate (continuous law) [-].
     """
@@ -334,7 +406,9 @@ def diesel_wear(
     if not cycles:
         raise InputError("cycles", [], "need at least one simulated cycle")
     integrals = {
-        float(c.speed_rpm): integrals_of_cycle(c, lambda_hydrodynamic=lambda_hydrodynamic)
+        float(c.speed_rpm): wear_integrals(
+            c, wear_law=wear_law, lambda_hydrodynamic=lambda_hydrodynamic
+        )
         for c in cycles
     }
     speeds = list(integrals)
@@ -353,6 +427,9 @@ def diesel_wear(
         per_speed, recalibration = _recalibration(
             speeds, per_speed, calibrated_on, integrals, geometry
         )
+    trend = per_speed_trend(per_speed, integrals, geometry) if len(speeds) > 1 else None
+    if mode == "per_speed" and trend is not None:
+        _warn_per_speed(trend)
     if mode == "average":  # over the whole table given, else over the speeds' own sets
         source = coefficients if histories is None and recalibration is None else per_speed
         used = dict.fromkeys(speeds, average_coefficients(source))
@@ -434,6 +511,8 @@ def diesel_wear(
         "coefficient_table": coefficient_table(per_speed),
         "table4": coefficient_table(TABLE4),
     }
+    if trend is not None:
+        summary["per_speed_trend"] = trend
     if recalibration is not None:
         summary["recalibration"] = recalibration
     return DieselWear(
