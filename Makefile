@@ -5,6 +5,8 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 HYDRO  := $(VENV)/.hydro
 DEMO_OUT ?= demo-output
+# one pytest worker per core; a test file stays on one worker (its module fixtures run once)
+PARALLEL ?= -n auto --dist loadfile
 
 .PHONY: demo test test-fast lint clean
 
@@ -27,12 +29,12 @@ demo: $(STAMP)
 ## test: set up with test and hydro extras, lint, and run the test suite
 test: $(HYDRO)
 	$(BIN)/ruff check src tests benchmarks scripts
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q $(PARALLEL)
 
 ## test-fast: the quick loop: lint and every test not marked slow, with the 10 slowest shown
 test-fast: $(STAMP)
 	$(BIN)/ruff check src tests benchmarks scripts
-	$(BIN)/python -m pytest -q -m "not slow" --durations=10
+	$(BIN)/python -m pytest -q $(PARALLEL) -m "not slow" --durations=10
 
 lint: $(STAMP)
 	$(BIN)/ruff check src tests benchmarks scripts
