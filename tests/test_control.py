@@ -104,6 +104,7 @@ def test_stroke_estimate_matches_adaptive_quadrature():
     )
 
 
+@pytest.mark.slow
 def test_stroke_estimate_matches_random_phase_time_series():
     """Std of a synthesised linear response (sum of harmonics) vs the spectral sigma."""
     hs, tp, b = 2.0, 10.0, 3e5

@@ -241,6 +241,7 @@ def test_bad_wear_section_exits_2(coarse_case, tmp_path, capsys, table, field):
     assert not out.exists()
 
 
+@pytest.mark.slow
 def test_both_friction_models_side_by_side_reproduce_the_same_measured_history(
     coarse_case, tmp_path
 ):
@@ -271,6 +272,7 @@ def test_both_friction_models_side_by_side_reproduce_the_same_measured_history(
         assert summary["speeds"][f"{n}"]["gamma"] == ls["gamma"]
 
 
+@pytest.mark.slow
 def test_thesis_law_with_feedback_gives_the_reason_not_inf(tmp_path, capsys):
     """wear_law = "thesis" fed back: the flattened crown lifts the film to lambda_h and the wear
     stops; the run says where and why, with numbers, instead of an infinite life."""

@@ -34,6 +34,7 @@ def run_dir(tmp_path_factory):
     return out
 
 
+@pytest.mark.slow
 def test_summary_per_speed(run_dir):
     summary = json.loads((run_dir / "summary.json").read_text())
     table3 = {
@@ -54,6 +55,7 @@ def test_summary_per_speed(run_dir):
         assert s["gasflow_residual"] < 1e-6
 
 
+@pytest.mark.slow
 def test_wear_rates_fall_with_speed_at_the_same_power(run_dir):
     # seed 2 Figs. 5.7-5.8 and ch. 6: at the same power the higher the speed, the lower the
     # ring wear rate (average Table 4 coefficients at every speed, the seed's evaluation)
@@ -64,6 +66,7 @@ def test_wear_rates_fall_with_speed_at_the_same_power(run_dir):
         assert all(b < a for a, b in itertools.pairwise(rates)), (key, rates)
 
 
+@pytest.mark.slow
 def test_profile_feedback_outputs(run_dir):
     """Crown height, blow-by and worn width over the hours with the worn profile fed back."""
     summary = json.loads((run_dir / "summary.json").read_text())
@@ -93,6 +96,7 @@ def test_profile_feedback_outputs(run_dir):
         assert (run_dir / f"{stem}.png").stat().st_size > 1000
 
 
+@pytest.mark.slow
 def test_bundled_case_has_a_finite_life_at_every_speed(run_dir):
     """Continuous law with the worn face fed back: a life at every speed, and a steady rate
     after the hours no lower than the floor share of the thesis's steady rate c."""
@@ -110,6 +114,7 @@ def test_bundled_case_has_a_finite_life_at_every_speed(run_dir):
         assert fb["worn_width_after_hours"] > 0.5 * fb["worn_width_after_hours_without_feedback"]
 
 
+@pytest.mark.slow
 def test_per_speed_rows_need_a_friction_work_that_falls_faster_than_gamma_rises(run_dir):
     """docs/diesel.md 3.3: Table 4's gamma rises x4 from 1200 to 2100 rpm while the measured
     steady rates fall, so the work it was fitted on falls > x4. The thesis rule's work here falls
@@ -125,6 +130,7 @@ def test_per_speed_rows_need_a_friction_work_that_falls_faster_than_gamma_rises(
     assert thesis_fall < gamma_rise < contact_fall
 
 
+@pytest.mark.slow
 def test_timeseries_and_figures(run_dir):
     with xr.open_dataset(run_dir / "timeseries.nc", engine="h5netcdf") as ds:
         assert ds["crank_angle"].attrs["units"] == "rad"

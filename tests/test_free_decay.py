@@ -22,23 +22,27 @@ def decays():
     }
 
 
+@pytest.mark.slow
 def test_linear_decay_period_matches_frequency_domain_resonance(decays):
     """Period of the decay (second cycle) vs omega_n^2 (M + A(omega_n)) = C: within 1 %."""
     tn = heave_natural_period(hemisphere(R), displaced_mass(R))
     assert decays[1.0, "linear"].periods[1] == pytest.approx(tn, rel=0.01)
 
 
+@pytest.mark.slow
 def test_linear_decay_is_amplitude_independent(decays):
     lin1, lin5 = decays[1.0, "linear"], decays[5.0, "linear"]
     assert lin5.periods[0] == pytest.approx(lin1.periods[0], rel=1e-6)
     assert lin5.peaks[1] / 5.0 == pytest.approx(lin1.peaks[1], rel=1e-6)
 
 
+@pytest.mark.slow
 def test_nonlinear_agrees_with_linear_at_one_metre(decays):
     lin, non = decays[1.0, "linear"], decays[1.0, "nonlinear"]
     assert non.periods[0] == pytest.approx(lin.periods[0], rel=0.01)
 
 
+@pytest.mark.slow
 def test_nonlinear_softening_lengthens_the_period_with_release_height(decays):
     """The waterplane pi (r^2 - x^2) shrinks away from x = 0: softer, longer first period."""
     ratio = [
@@ -51,6 +55,7 @@ def test_nonlinear_softening_lengthens_the_period_with_release_height(decays):
     assert ratio[0] < 1 + 1.0 / (8 * R**2)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("law", ["linear", "nonlinear"])
 def test_energy_balance(decays, law):
     assert decays[5.0, law].energy_error < 1e-6

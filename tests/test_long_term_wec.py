@@ -124,6 +124,7 @@ def test_long_term_rate_is_the_weighted_sum_and_pressure_splits(tmp_path):
     assert float(life.hours(x)[0]) == pytest.approx(lt.life.hours, rel=1e-9)
 
 
+@pytest.mark.slow
 def test_one_and_two_workers_give_identical_wec_results(tmp_path):
     cfg = _short_case(tmp_path).config
     d = _diagram(3)

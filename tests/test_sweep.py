@@ -147,6 +147,7 @@ def _long_term(path: Path) -> dict:
     return json.loads((path / "summary.json").read_text())["long_term"]
 
 
+@pytest.mark.slow
 def test_killed_cli_sweep_resumes_to_the_same_summary(tmp_path):
     # a real kill (SIGKILL) of `wearlife sweep` midway, then --resume
     case = tmp_path / "case.toml"

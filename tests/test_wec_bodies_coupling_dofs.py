@@ -64,6 +64,7 @@ def test_coupling_switch_in_both_domains():
     assert 0.70 < spar_off / spar_on < 0.80
 
 
+@pytest.mark.slow
 def test_three_dof_rm3_time_domain_matches_frequency_domain():
     s = _run({"accept_poor_fit": True}, dofs=["Surge", "Heave", "Pitch"])
     assert len(s["hydro"]["dofs"]) == 6
