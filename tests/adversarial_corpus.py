@@ -257,7 +257,7 @@ def _scenarios() -> list[Case]:
         return Scenario(
             _run(record_case(tmp), tmp / "out"),
             expect=1,
-            inject=("wearlife.cli.run", "run_case", "fault"),
+            inject=("wearlife.cases", "run_case", "fault"),
         )
 
     @add("Ctrl-C during the run", "boundary")
@@ -265,7 +265,7 @@ def _scenarios() -> list[Case]:
         return Scenario(
             _run(record_case(tmp), tmp / "out"),
             expect=130,
-            inject=("wearlife.cli.run", "run_case", "interrupt"),
+            inject=("wearlife.cases", "run_case", "interrupt"),
         )
 
     @add("missing extra: openturns", "boundary")
@@ -317,7 +317,7 @@ def _scenarios() -> list[Case]:
     def _(tmp):
         return Scenario(
             _run(wec_case(tmp), tmp / "out"),
-            inject=("wearlife.cli.run", "run_case", "bad_residual_case"),
+            inject=("wearlife.cases", "run_case", "bad_residual_case"),
         )
 
     # units of records

@@ -32,6 +32,17 @@ def test_no_command_imports_nothing_heavy(args):
     assert loaded == set(), loaded
 
 
+#: commands whose help is answered from their signature alone (the body imports the library)
+LIGHT_HELP = ("life", "run", "demo", "wear", "report", "calibrate", "rii")
+
+
+@pytest.mark.parametrize("command", LIGHT_HELP)
+def test_a_commands_help_imports_nothing_heavy(command):
+    status, loaded = _modules_after([command, "--help"])
+    assert status == 0
+    assert loaded == set(), loaded
+
+
 def test_the_table_lists_every_command_with_its_own_help():
     for name in COMMANDS:
         assert load(name)

@@ -2,7 +2,8 @@
 
 The cycle enters through two numbers of the simulated cycle at the history's speed (in the
 diesel case's ``summary.json``: ``speeds.<rpm>.cycle.mean_wear_power`` and
-``mean_piston_speed``).
+``mean_piston_speed``). The command's body imports the library it calls, so
+``wearlife calibrate --help`` loads none of the numerical stack.
 """
 
 from __future__ import annotations
@@ -15,11 +16,6 @@ from rich.table import Table
 
 from wearlife.cli.app import app, console, print_table
 from wearlife.errors import InputError, check_positive
-from wearlife.results import dumps_strict
-from wearlife.wear.calibration import calibrate as calibrate_history
-from wearlife.wear.calibration import read_wear_rate_history
-from wearlife.wear.running_in import CycleWearIntegrals, RingGeometry
-from wearlife.wear.uncertainty import seed_relative_errors
 
 
 @app.command()
@@ -48,6 +44,12 @@ def calibrate(
     as_json: bool = typer.Option(False, "--json", help="Print the result as JSON (SI units)."),
 ) -> None:
     """Fit alpha, beta, gamma (least squares with intervals) and the MSU thesis' point mapping."""
+    from wearlife.results import dumps_strict
+    from wearlife.wear.calibration import calibrate as calibrate_history
+    from wearlife.wear.calibration import read_wear_rate_history
+    from wearlife.wear.running_in import CycleWearIntegrals, RingGeometry
+    from wearlife.wear.uncertainty import seed_relative_errors
+
     power = check_positive("--mean-wear-power-w", mean_wear_power, "W")
     speed = check_positive("--mean-piston-speed", mean_piston_speed, "m/s")
     try:

@@ -1,4 +1,8 @@
-"""``wearlife life``: time to the wear limit from K, p, v and Delta h (Yang, Hals & Moan eq. 24)."""
+"""``wearlife life``: time to the wear limit from K, p, v and Delta h (Yang, Hals & Moan eq. 24).
+
+The command's body imports the library it calls, so ``wearlife life --help`` (which reads
+only the signature) loads none of the numerical stack.
+"""
 
 from __future__ import annotations
 
@@ -8,10 +12,7 @@ import typer
 
 from wearlife.cli import options
 from wearlife.cli.app import app, console
-from wearlife.config.guards import check_plausible
 from wearlife.constants import SECONDS_PER_HOUR
-from wearlife.reliability.life import time_to_wear_limit
-from wearlife.results import dumps_strict
 
 
 @app.command()
@@ -28,6 +29,10 @@ def life(
     ),
 ) -> None:
     """Print the time to the wear limit t_max = Delta h / (K p v) + t0 in hours."""
+    from wearlife.config.guards import check_plausible
+    from wearlife.reliability.life import time_to_wear_limit
+    from wearlife.results import dumps_strict
+
     for field, value in (  # named as the library names them in its own errors
         ("wear_coefficient", wear_coefficient),
         ("contact_pressure", contact_pressure),

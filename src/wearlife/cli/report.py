@@ -1,4 +1,8 @@
-"""``wearlife report``: one self-contained HTML page for a run, sweep or reliability folder."""
+"""``wearlife report``: one self-contained HTML page for a run, sweep or reliability folder.
+
+The command's body imports the page builder, so ``wearlife report --help`` loads none of the
+numerical stack.
+"""
 
 from __future__ import annotations
 
@@ -8,8 +12,6 @@ import typer
 
 from wearlife.cli.app import app, console
 from wearlife.errors import InputError
-from wearlife.report.page import build_report
-from wearlife.results import atomic_write_text
 
 
 @app.command()
@@ -23,6 +25,9 @@ def report(
     overwrite: bool = typer.Option(False, "--overwrite", help="Replace an existing file."),
 ) -> None:
     """Write one HTML page: summary tables, figures, energy budget and the PTO bond graph."""
+    from wearlife.report.page import build_report
+    from wearlife.results import atomic_write_text
+
     if output.is_dir():
         raise InputError("--output", str(output), "is a folder; name an .html file")
     if not output.absolute().parent.is_dir():

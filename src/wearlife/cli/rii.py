@@ -1,7 +1,8 @@
 """``wearlife rii ...``: radioactive-ion-implantation measurement calculator (MSU thesis, app. A).
 
 Activities are given in µCi at this boundary (option names end in ``-uci``) and converted to
-becquerel once; everything else is SI (seconds, metres) or a fraction.
+becquerel once; everything else is SI (seconds, metres) or a fraction. The calculator is plain
+Python; only ``--json`` loads the results module (and with it numpy), so ``--help`` stays light.
 """
 
 from __future__ import annotations
@@ -15,7 +16,6 @@ from wearlife.cli.app import app, console
 from wearlife.constants import MICROCURIE
 from wearlife.errors import InputError, check_positive
 from wearlife.measurement import rii
-from wearlife.results import dumps_strict
 
 rii_app = typer.Typer(
     help="Radioactive-ion-implantation wear measurement: implant, count time, sensitivity.",
@@ -62,6 +62,8 @@ def _becquerel(activity_uci: float) -> float:
 
 def _emit(data: dict[str, float], as_json: bool, text: str) -> None:
     if as_json:
+        from wearlife.results import dumps_strict
+
         typer.echo(dumps_strict(data))
     else:
         console.print(text, highlight=False)

@@ -1,4 +1,8 @@
-"""``wearlife run`` and ``wearlife demo``: run a case file and write its results."""
+"""``wearlife run`` and ``wearlife demo``: run a case file and write its results.
+
+The case machinery is imported when a case runs, so ``wearlife run --help`` and
+``wearlife demo --help`` load none of the numerical stack.
+"""
 
 from __future__ import annotations
 
@@ -6,19 +10,15 @@ import logging
 import time
 from importlib.resources import as_file, files
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import typer
 
-from wearlife import progress
-from wearlife.cases import run_case
 from wearlife.cli import options
 from wearlife.cli.app import app, console, err_console
-from wearlife.cli.progress_bar import RichReporter
-from wearlife.cli.summary_table import print_summary
-from wearlife.config import LoadedCase, case_inputs, load_case
-from wearlife.config.guards import check_cost
-from wearlife.outdir import claim_output
-from wearlife.residuals import check_residuals
+
+if TYPE_CHECKING:
+    from wearlife.config import LoadedCase
 
 log = logging.getLogger(__name__)
 
@@ -38,11 +38,22 @@ DEMO_NOTE = (
 
 def execute_case(case_file: Path, output: Path, overwrite: bool, force: bool = False) -> None:
     """Validate, run and write one case file; nothing is written if validation or the run fails."""
+    from wearlife.config import load_case
+
     execute_parsed(load_case(case_file), output, overwrite, force)
 
 
 def execute_parsed(loaded: LoadedCase, output: Path, overwrite: bool, force: bool = False) -> None:
     """Run and write a validated case; nothing is written when the run fails."""
+    from wearlife import progress
+    from wearlife.cases import run_case
+    from wearlife.cli.progress_bar import RichReporter
+    from wearlife.cli.summary_table import print_summary
+    from wearlife.config import case_inputs
+    from wearlife.config.guards import check_cost
+    from wearlife.outdir import claim_output
+    from wearlife.residuals import check_residuals
+
     check_cost(loaded.kind, loaded.config, force=force)
     log.info("case %s: kind %s, %s", loaded.path, loaded.kind, loaded.config.case.name)
     with claim_output(

@@ -1,4 +1,8 @@
-"""``wearlife wear``: the wear-and-life chain on a motion record file."""
+"""``wearlife wear``: the wear-and-life chain on a motion record file.
+
+The command's body imports the case runner, so ``wearlife wear --help`` loads none of the
+numerical stack.
+"""
 
 from __future__ import annotations
 
@@ -8,8 +12,6 @@ import typer
 
 from wearlife.cli import options
 from wearlife.cli.app import app
-from wearlife.cli.run import execute_parsed
-from wearlife.config import parse_case
 
 
 @app.command()
@@ -33,6 +35,9 @@ def wear(
     overwrite: bool = options.OVERWRITE,
 ) -> None:
     """Sliding statistics, wear depth vs time and life from a motion record."""
+    from wearlife.cli.run import execute_parsed
+    from wearlife.config import parse_case
+
     data: dict = {
         "case": {"kind": "wear_record", "name": record.stem},
         "record": {"path": str(record.resolve())},
