@@ -93,3 +93,38 @@ def test_tested_framework_versions_are_pinned():
     assert pins == ["typer<0.30,>=0.29"] or pins == ["typer>=0.29,<0.30"], pins
     major, minor = (int(x) for x in version("typer").split(".")[:2])
     assert (major, minor) == (0, 29)
+
+
+def _usage_lines(group, prefix: str):
+    """(usage line, command) of every command under the click group ``group``."""
+    import typer
+
+    for name, command in group.commands.items():
+        path = f"{prefix} {name}"
+        if hasattr(command, "commands"):
+            yield from _usage_lines(command, path)
+        else:
+            ctx = typer.Context(command, info_name=path)
+            yield command.get_usage(ctx), command
+
+
+def test_usage_lines_name_arguments_as_typed_not_in_braces():
+    """``Usage: wearlife run [OPTIONS] CASE.toml``: a required argument plain, an optional one
+    in brackets, never typer's ``{CASE.toml}``; and the names agree with the error lines."""
+    import typer.core
+    import typer.main
+
+    from wearlife.cli.app import app
+    from wearlife.cli.commands import COMMANDS, load
+
+    for name in COMMANDS:
+        load(name)
+    seen = 0
+    for usage, command in _usage_lines(typer.main.get_command(app), "wearlife"):
+        assert "{" not in usage and "}" not in usage, usage
+        for param in command.params:
+            if isinstance(param, typer.core.TyperArgument):
+                shown = param.metavar or param.name.upper()
+                assert (shown if param.required else f"[{shown}]") in usage.split(), usage
+                seen += 1
+    assert seen >= 5  # run, sweep, reliability, wear, report, hydro import/response, ...

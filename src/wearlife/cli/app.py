@@ -6,8 +6,10 @@ import io
 import os
 import sys
 from dataclasses import dataclass
+from typing import Any
 
 import typer
+import typer.core
 from rich.console import Console
 from rich.table import Table
 
@@ -41,11 +43,39 @@ class _Console(Console):
         raise InputError(name, "closed", "its reader closed it (broken pipe); nothing was kept")
 
 
+class Command(typer.core.TyperCommand):
+    """A command whose usage line names its arguments as click does: ``CASE.toml``, ``[PATH]``.
+
+    typer writes it in braces (``{CASE.toml}``), which reads as a placeholder to fill in or
+    as shell brace expansion; an optional argument stays in brackets (``[PATH]``).
+    """
+
+    def collect_usage_pieces(self, ctx: typer.Context) -> list[str]:
+        """``[OPTIONS]``, then each argument: ``NAME`` when required, else ``[NAME]``."""
+        pieces = [self.options_metavar] if self.options_metavar else []
+        for param in self.get_params(ctx):
+            if isinstance(param, typer.core.TyperArgument):
+                name = param.metavar or param.name.upper()
+                name = name if param.required else f"[{name}]"
+                pieces.append(name + ("..." if param.nargs != 1 else ""))
+            else:
+                pieces.extend(param.get_usage_pieces(ctx))
+        return pieces
+
+
+class Typer(typer.Typer):
+    """The application and its command groups: every command is a :class:`Command`."""
+
+    def command(self, *args: Any, cls: type[Command] | None = None, **kwargs: Any) -> Any:
+        """Register a command, of class :class:`Command` unless ``cls`` says otherwise."""
+        return super().command(*args, cls=cls or Command, **kwargs)
+
+
 state = State()
 console = _Console()
 err_console = _Console(stderr=True)
 
-app = typer.Typer(
+app = Typer(
     name="wearlife",
     help="Wear life of seals and piston rings from the dynamics that wear them (SI units).",
     no_args_is_help=True,

@@ -8,7 +8,7 @@ import numpy as np
 import typer
 
 from wearlife.cli import diagnostics
-from wearlife.cli.app import app, console
+from wearlife.cli.app import Typer, app, console
 from wearlife.constants import RHO_SEAWATER
 from wearlife.errors import InputError, check_positive, check_range
 from wearlife.hydro import bem
@@ -24,7 +24,7 @@ from wearlife.outdir import OutputFolder, claim_output
 from wearlife.plots import wec as plots_wec
 from wearlife.results import CaseResult, annotate
 
-hydro_app = typer.Typer(help="Buoy hydrodynamic coefficients (SI units).", no_args_is_help=True)
+hydro_app = Typer(help="Buoy hydrodynamic coefficients (SI units).", no_args_is_help=True)
 app.add_typer(hydro_app, name="hydro")
 
 

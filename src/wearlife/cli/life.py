@@ -13,6 +13,7 @@ import typer
 from wearlife.cli import options
 from wearlife.cli.app import app, console
 from wearlife.constants import SECONDS_PER_HOUR
+from wearlife.formatting import format_number
 
 
 @app.command()
@@ -53,6 +54,7 @@ def life(
         typer.echo(dumps_strict(estimate.as_dict()))
     else:
         console.print(
-            f"{estimate.hours:.0f} h  (wear rate {estimate.wear_rate_m_per_h:.4g} m/h)",
+            f"{format_number(estimate.hours)} h  "
+            f"(wear rate {format_number(estimate.wear_rate_m_per_h)} m/h)",
             highlight=False,
         )

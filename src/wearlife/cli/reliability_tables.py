@@ -7,6 +7,7 @@ from rich.table import Table
 
 from wearlife.cli.app import console, print_table
 from wearlife.config.long_term import ReliabilitySection
+from wearlife.formatting import format_number
 from wearlife.reliability.study import ReliabilityStudy
 
 
@@ -19,7 +20,8 @@ def _probabilities(study: ReliabilityStudy, spec: ReliabilitySection) -> None:
     lo, hi = res.target_life_ci
     table = Table(
         title=f"P(T_life < t) (FORM: P = Phi(-beta)); life at R = {spec.target_reliability:g}: "
-        f"{res.target_life:.5g} h ({spec.confidence:.0%} interval {lo:.5g}-{hi:.5g} h)"
+        f"{format_number(res.target_life)} h ({spec.confidence:.0%} interval "
+        f"{format_number(lo)}-{format_number(hi)} h)"
     )
     for name in (
         "t [h]",
@@ -60,7 +62,7 @@ def _probabilities(study: ReliabilityStudy, spec: ReliabilitySection) -> None:
 def _budget(study: ReliabilityStudy, spec: ReliabilitySection) -> None:
     table = Table(
         title=f"uncertainty budget of the life at R = {spec.target_reliability:g} "
-        f"({study.result.target_life:.5g} h)"
+        f"({format_number(study.result.target_life)} h)"
     )
     for name in ("source", "kind", "effect [h]", "FORM alpha^2", "how"):
         table.add_column(escape(name), justify="left" if name in ("source", "how") else "right")
@@ -90,8 +92,9 @@ def _maintenance(study: ReliabilityStudy) -> None:
         lo, hi = r["interval_hours_ci"]
         console.print(
             f"replacement interval for P(failure before replacement) <= "
-            f"{r['failure_probability']:g}: {r['interval_hours']:.5g} h (MC, interval "
-            f"{lo:.5g}-{hi:.5g} h; FORM {_num(r['interval_hours_form'], '.5g')} h)"
+            f"{r['failure_probability']:g}: {format_number(r['interval_hours'])} h (MC, interval "
+            f"{format_number(lo)}-{format_number(hi)} h; FORM "
+            f"{format_number(r['interval_hours_form'])} h)"
         )
     if "service" in m:
         s = m["service"]

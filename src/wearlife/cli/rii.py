@@ -12,12 +12,12 @@ from typing import Any
 
 import typer
 
-from wearlife.cli.app import app, console
+from wearlife.cli.app import Typer, app, console
 from wearlife.constants import MICROCURIE
 from wearlife.errors import InputError, check_positive
 from wearlife.measurement import rii
 
-rii_app = typer.Typer(
+rii_app = Typer(
     help="Radioactive-ion-implantation wear measurement: implant, count time, sensitivity.",
     no_args_is_help=True,
 )

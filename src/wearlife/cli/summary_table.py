@@ -18,6 +18,7 @@ from rich.table import Table
 from wearlife import published
 from wearlife.cli.app import print_table
 from wearlife.config import LoadedCase
+from wearlife.formatting import format_number
 from wearlife.results import CaseResult, summary_unit
 
 
@@ -43,7 +44,7 @@ def print_summary(console: Console, err: Console, loaded: LoadedCase, result: Ca
         table.add_column("band", justify="right")
     for name, value, ref in rows:
         label = published.LABELS.get(name, name) if with_reference else labelled(name)
-        cells = [escape(label), f"{value:.4g}" if with_reference else f"{value:.6g}"]
+        cells = [escape(label), format_number(value)]
         if with_reference:
             cells += (
                 ["", "", ""]

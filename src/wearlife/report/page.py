@@ -21,6 +21,7 @@ from matplotlib.figure import Figure
 
 from wearlife import __version__
 from wearlife.errors import InputError
+from wearlife.formatting import format_number
 from wearlife.report import bond_graph
 from wearlife.results import summary_unit
 
@@ -82,7 +83,7 @@ def _cell(value: Any) -> str:
     if isinstance(value, bool) or value is None:
         return escape(str(value))
     if isinstance(value, float):
-        return f"{value:.6g}"
+        return format_number(value)
     if isinstance(value, list) and len(value) > 8:
         return escape(f"[{len(value)} values]")
     if isinstance(value, list):
@@ -197,7 +198,9 @@ def _sweep_sections(summary: dict[str, Any]) -> list[str]:
     )
     kind = escape(str((lt.get("top_contributors") or [{}])[0].get("period_kind", "T")))
     return [
-        f"<h2>Long-term life: {life:.6g} h</h2>" if life is not None else "<h2>Long-term life</h2>",
+        f"<h2>Long-term life: {format_number(life)} h</h2>"
+        if life is not None
+        else "<h2>Long-term life</h2>",
         "<table><tr><th>state</th><th>Hs [m]</th>"
         f"<th>{kind} [s]</th><th>probability [-]</th><th>v [m/s]</th><th>share [%]</th></tr>"
         f"{rows}</table>",
