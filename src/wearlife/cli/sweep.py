@@ -24,7 +24,6 @@ from wearlife.config.guards import check_cost
 from wearlife.config.long_term import LongTermSection
 from wearlife.constants import SECONDS_PER_HOUR
 from wearlife.errors import InputError, check_positive
-from wearlife.formatting import format_number
 from wearlife.outdir import OutputFolder, claim_output
 from wearlife.plots import reliability as plots
 from wearlife.reliability.extremes import climate_extremes
@@ -89,9 +88,7 @@ def _states_dataset(lt: LongTermLife) -> xr.Dataset:
 
 
 def _print_top(lt: LongTermLife, n: int) -> None:
-    table = Table(
-        title=f"long-term life {format_number(lt.life.hours)} h; top contributors to the wear"
-    )
+    table = Table(title=f"long-term life {lt.life.hours:.6g} h; top contributors to the wear")
     headers = (
         "Hs [m]",
         f"{lt.diagram.period_kind} [s]",
@@ -131,8 +128,8 @@ def _print_window(window: OperatingWindow) -> None:
     hi = "" if window.survival_hs is None else f"{window.survival_hs:g} m"
     table = Table(
         title=f"operating window: Hs {window.cut_in_hs:g} m to {hi or 'any'}; survival "
-        f"{window.survival_motion}; life {format_number(window.life_calendar_hours)} h calendar, "
-        f"{format_number(window.life_operating_hours)} h operating",
+        f"{window.survival_motion}; life {window.life_calendar_hours:.6g} h calendar, "
+        f"{window.life_operating_hours:.6g} h operating",
         caption=_end_stops_caption(window),
     )
     for name in ("window", "probability", "energy share", "wear share"):
