@@ -147,7 +147,7 @@ def test_cli_calibrate_json(capsys):
     args = ["calibrate", path, "--mean-wear-power-w", "197", "--mean-piston-speed", "6.4"]
     assert main([*args, "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
-    assert out["seed_linear_relative_error"] == pytest.approx(
+    assert out["thesis_linear_relative_error"] == pytest.approx(
         {"alpha": 0.5, "beta": 0.2, "gamma": 0.5}
     )
     for n in NAMES:

@@ -61,7 +61,7 @@ def test_nuclei_count_is_independent_of_the_branching_ratio(y, capsys):
     out = json.loads(capsys.readouterr().out)
     assert out["particles"] == pytest.approx(MICROCURIE * hl / math.log(2.0), rel=1e-12)
     # the seed's printed eq. (A.4) is reported beside it: y times fewer nuclei
-    assert out["particles_seed_printed_a4"] == pytest.approx(y * out["particles"], rel=1e-12)
+    assert out["particles_as_printed_a4"] == pytest.approx(y * out["particles"], rel=1e-12)
     # the count rate of those nuclei is y times the activity (A.3, A.5 with eps = 1)
     rate = rii.mean_count_rate(out["particles"] * rii.decay_constant(hl), y, 1.0)
     assert rate == pytest.approx(y * MICROCURIE, rel=1e-12)

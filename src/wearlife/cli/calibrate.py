@@ -64,7 +64,7 @@ def calibrate(
     cal = calibrate_history(t, y, integrals=integrals, geometry=geometry, confidence=confidence)
     seed = seed_relative_errors(relative_error)
     if as_json:
-        typer.echo(dumps_strict({**cal.as_dict(), "seed_linear_relative_error": seed}))
+        typer.echo(dumps_strict({**cal.as_dict(), "thesis_linear_relative_error": seed}))
         return
     table = Table(title=f"running-in coefficients from {history.name}")
     for column in (

@@ -93,9 +93,10 @@ def particles(
             half_life=half_life_s,
             branching_ratio=branching_ratio,
         )
-        data["particles_seed_printed_a4"] = printed
+        data["particles_as_printed_a4"] = printed
         text += (
-            f"  (seed's printed eq. A.4, N = 5.34e4 y alpha t_half: {printed:.4g}, y times fewer)"
+            f"  (the thesis' printed eq. A.4, N = 5.34e4 y alpha t_half: {printed:.4g}, "
+            "y times fewer)"
         )
     _emit(data, as_json, text)
 
