@@ -33,14 +33,36 @@ def test_no_command_imports_nothing_heavy(args):
 
 
 #: commands whose help is answered from their signature alone (the body imports the library)
-LIGHT_HELP = ("life", "run", "demo", "wear", "report", "calibrate", "rii")
+LIGHT_HELP = (
+    ["life"],
+    ["run"],
+    ["demo"],
+    ["wear"],
+    ["report"],
+    ["calibrate"],
+    ["rii"],
+    ["rii", "particles"],
+    ["hydro"],
+    ["hydro", "import"],
+    ["hydro", "response"],
+)
 
 
-@pytest.mark.parametrize("command", LIGHT_HELP)
+@pytest.mark.parametrize("command", LIGHT_HELP, ids=" ".join)
 def test_a_commands_help_imports_nothing_heavy(command):
-    status, loaded = _modules_after([command, "--help"])
+    status, loaded = _modules_after([*command, "--help"])
     assert status == 0
     assert loaded == set(), loaded
+
+
+def test_the_light_signatures_use_the_librarys_own_words():
+    """The words a light command names without importing the library are the library's."""
+    from wearlife.cli import hydro, hydro_response
+    from wearlife.config.bodies import FIXED
+    from wearlife.hydro import state_space
+
+    assert hydro.AUTO == state_space.AUTO
+    assert hydro_response.SEA_BED == FIXED
 
 
 def test_the_table_lists_every_command_with_its_own_help():

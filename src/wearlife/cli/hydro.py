@@ -3,26 +3,22 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import numpy as np
 import typer
 
 from wearlife.cli import diagnostics
 from wearlife.cli.app import Typer, app, console
 from wearlife.constants import RHO_SEAWATER
 from wearlife.errors import InputError, check_positive, check_range
-from wearlife.hydro import bem
-from wearlife.hydro.buoy import file_fit
-from wearlife.hydro.coefficients import HeaveCoefficients, hemisphere
-from wearlife.hydro.dataset import MODES, bodies, resolve_dof
-from wearlife.hydro.dataset import heave_coefficients as dataset_heave_coefficients
-from wearlife.hydro.fit_quality import check_fits
-from wearlife.hydro.load import load_hydrodynamics
-from wearlife.hydro.report import hydro_datasets
-from wearlife.hydro.state_space import AUTO, RadiationStateSpace, fit_radiation_state_space
-from wearlife.outdir import OutputFolder, claim_output
-from wearlife.plots import wec as plots_wec
-from wearlife.results import CaseResult, annotate
+
+if TYPE_CHECKING:
+    from wearlife.hydro.coefficients import HeaveCoefficients
+    from wearlife.hydro.state_space import RadiationStateSpace
+    from wearlife.outdir import OutputFolder
+
+#: ``--order``'s word for the lowest order within the fit limits (the fit's ``AUTO``)
+AUTO = "auto"
 
 hydro_app = Typer(help="Buoy hydrodynamic coefficients (SI units).", no_args_is_help=True)
 app.add_typer(hydro_app, name="hydro")
@@ -42,6 +38,8 @@ def sphere(
     overwrite: bool = typer.Option(False, "--overwrite", help="Replace a non-empty folder."),
 ) -> None:
     """Write heave A(omega), B(omega), F(omega), K(t) and the state-space fit (NetCDF + PNG)."""
+    from wearlife.outdir import claim_output
+
     radius = check_range("--radius", radius, 0.1, 100.0, "m")
     with claim_output(output, command="hydro sphere", overwrite=overwrite) as folder:
         written = _sphere(radius, draft, order, folder)
@@ -49,6 +47,11 @@ def sphere(
 
 
 def _sphere(radius: float, draft: float | None, order: int, folder: OutputFolder) -> list[Path]:
+    import numpy as np
+
+    from wearlife.hydro import bem
+    from wearlife.hydro.coefficients import hemisphere
+
     if draft is None or abs(draft - radius) <= 1e-9 * radius:
         coeffs = hemisphere(radius)
     else:
@@ -79,6 +82,11 @@ def _write(
     ``rad`` is the fit when already made (a BEM file's, :func:`wearlife.hydro.buoy.file_fit`);
     else the whole table is fitted with ``order`` states.
     """
+    from wearlife.hydro.report import hydro_datasets
+    from wearlife.hydro.state_space import fit_radiation_state_space
+    from wearlife.plots import wec as plots_wec
+    from wearlife.results import CaseResult, annotate
+
     if rad is None:
         if not (isinstance(order, int) and 2 <= order <= 10):
             raise InputError("--order", order, "must be an integer in [2, 10]")
@@ -120,7 +128,8 @@ def _write(
     return written
 
 
-MESH_OMEGA = np.linspace(0.05, 4.0, 80)  # rad/s, frequencies of a live --mesh solve
+#: frequencies of a live ``--mesh`` solve: MESH_POINTS from MESH_OMEGA_MIN to MESH_OMEGA_MAX [rad/s]
+MESH_OMEGA_MIN, MESH_OMEGA_MAX, MESH_POINTS = 0.05, 4.0, 80
 
 
 @hydro_app.command("import")
@@ -154,6 +163,13 @@ def import_file(
     overwrite: bool = typer.Option(False, "--overwrite", help="Replace a non-empty folder."),
 ) -> None:
     """Write A(omega), B(omega), F(omega), K(t) and the state-space fit of one DOF of a file."""
+    from wearlife.hydro.buoy import file_fit
+    from wearlife.hydro.dataset import MODES, bodies, resolve_dof
+    from wearlife.hydro.dataset import heave_coefficients as dataset_heave_coefficients
+    from wearlife.hydro.fit_quality import check_fits
+    from wearlife.hydro.load import load_hydrodynamics
+    from wearlife.outdir import claim_output
+
     if (path is None) == (mesh is None):
         raise InputError("FILE", path, "give exactly one of a BEM file or --mesh")
     fit_order = _order(order)
@@ -177,9 +193,11 @@ def import_file(
 
 
 def _order(text: str) -> int | str:
-    """``--order``: ``"auto"`` or an integer in [2, 10]."""
+    """``--order``: ``"auto"`` (the fit's own word for it) or an integer in [2, 10]."""
+    from wearlife.hydro import state_space
+
     if text == AUTO:
-        return AUTO
+        return state_space.AUTO
     try:
         value = int(text)
     except ValueError:
@@ -195,6 +213,10 @@ def _live_mesh(mesh: Path, rho: float | None) -> HeaveCoefficients:
     The mesh is cut at the still-water plane; C = rho g S from its waterplane area S; no lid
     (irregular frequencies are not removed, unlike the shipped table).
     """
+    import numpy as np
+
+    from wearlife.hydro import bem
+
     try:
         import capytaine as cpt
     except ImportError:
@@ -207,4 +229,5 @@ def _live_mesh(mesh: Path, rho: float | None) -> HeaveCoefficients:
     hull = cpt.load_mesh(str(mesh)).immersed_part()
     floating = cpt.FloatingBody(mesh=hull, dofs=cpt.rigid_body_dofs(only=["Heave"]))
     area = abs(float(hull.waterplane_area))
-    return bem.heave_coefficients(floating, MESH_OMEGA, waterplane_area=area, rho=rho)
+    omega = np.linspace(MESH_OMEGA_MIN, MESH_OMEGA_MAX, MESH_POINTS)
+    return bem.heave_coefficients(floating, omega, waterplane_area=area, rho=rho)

@@ -1,23 +1,24 @@
-"""``wearlife hydro response FILE``: heave RAOs of the bodies of a BEM file with a linear PTO."""
+"""``wearlife hydro response FILE``: heave RAOs of the bodies of a BEM file with a linear PTO.
+
+The command's body imports the library it calls, so ``wearlife hydro --help`` loads none of the
+numerical stack.
+"""
 
 from __future__ import annotations
 
 import json
 from pathlib import Path
 
-import numpy as np
 import typer
 from rich.markup import escape
 from rich.table import Table
 
 from wearlife.cli.app import console, print_table
 from wearlife.cli.hydro import hydro_app
-from wearlife.config.bodies import FIXED
-from wearlife.config.guards import check_steepness
 from wearlife.errors import InputError, check_positive
-from wearlife.hydro.dataset import bodies, dof_name
-from wearlife.hydro.frequency_response import LinearPTO, frequency_response
-from wearlife.hydro.load import load_hydrodynamics
+
+#: the name of the sea bed as the PTO's second end (a case file's ``FIXED`` body name)
+SEA_BED = "fixed"
 
 
 @hydro_app.command("response")
@@ -27,7 +28,7 @@ def response(
     between: tuple[str, str] | None = typer.Option(
         None,
         "--between",
-        help=f"The PTO's two bodies A B (stroke x_A - x_B); B = '{FIXED}' is the sea bed. "
+        help=f"The PTO's two bodies A B (stroke x_A - x_B); B = '{SEA_BED}' is the sea bed. "
         "Default: the file's one body and the sea bed.",
     ),
     pto_damping: float = typer.Option(0.0, "--pto-damping", help="PTO damping [N s/m]."),
@@ -44,6 +45,14 @@ def response(
     as_json: bool = typer.Option(False, "--json", help="Print the result as JSON (SI units)."),
 ) -> None:
     """Heave RAOs of every body, the PTO stroke and its mean power (frequency domain)."""
+    import numpy as np
+
+    from wearlife.config.bodies import FIXED
+    from wearlife.config.guards import check_steepness
+    from wearlife.hydro.dataset import bodies, dof_name
+    from wearlife.hydro.frequency_response import LinearPTO, frequency_response
+    from wearlife.hydro.load import load_hydrodynamics
+
     if not path.is_file():
         raise InputError("FILE", str(path), "file not found")
     ds = load_hydrodynamics(path, rho=rho)
