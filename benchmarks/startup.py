@@ -16,7 +16,15 @@ from wearlife.cli.commands import COMMANDS
 
 ALL_MODULES = sorted({m for modules, _ in COMMANDS.values() for m in modules})
 EAGER = "".join(f"import wearlife.cli.{m}; " for m in ALL_MODULES)
-LINES = (["--version"], ["--help"], ["life", "--help"], ["runn"])
+LINES = (
+    ["--version"],
+    ["--help"],
+    ["life", "--help"],
+    ["run", "--help"],
+    ["hydro", "--help"],
+    ["sweep", "--help"],
+    ["runn"],
+)
 
 
 def cpu_seconds(code: str, repeat: int) -> float:
