@@ -1,7 +1,9 @@
-"""Printed numbers: four significant figures, written out between 1e-4 and 1e6, exact integers."""
+"""Printed numbers: four significant figures, written out between 1e-4 and 1e6, exact integers,
+and no string or None printed as a number."""
 
 import math
 
+import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
@@ -50,9 +52,10 @@ def test_integers_print_whole(value):
     assert format_number(value) == str(value)
 
 
-def test_non_numbers_and_non_finite_values_print_as_they_are():
-    assert format_number(True) == "True"
-    assert format_number(None) == "None"
+def test_non_finite_values_print_as_they_are_and_non_numbers_are_refused():
     assert format_number(math.inf) == "inf"
     assert format_number(-math.inf) == "-inf"
     assert format_number(math.nan) == "nan"
+    for value in ("long", None, True, "3.5"):
+        with pytest.raises(TypeError):
+            format_number(value)

@@ -4,12 +4,13 @@ A computed life, pressure or frequency is known to a few per cent at best (the w
 coefficient alone spans a factor of several), so a table shows four significant figures:
 ``2597.02`` prints as ``2597``, ``0.30217`` as ``0.3022``. Between 1e-4 and 1e6 a number is
 written out in full (``12350``, not ``1.235e+04``); beyond, in exponent form (``3.307e+09``).
-Integers (counts) and non-numbers print as they are.
+Integers (counts) print whole.
 """
 
 from __future__ import annotations
 
 import math
+import numbers
 
 #: significant figures of a printed number
 DIGITS = 4
@@ -18,13 +19,13 @@ DIGITS = 4
 _LARGE = 1e6
 
 
-def format_number(value: object, digits: int = DIGITS) -> str:
+def format_number(value: float, digits: int = DIGITS) -> str:
     """``value`` with ``digits`` significant figures (see the module's rules).
 
     Parameters
     ----------
     value
-        A float; an int or bool (printed whole), anything else (printed by ``str``).
+        A real number (numpy's included); an integer prints whole.
     digits
         Significant figures of a float, >= 1.
 
@@ -33,11 +34,17 @@ def format_number(value: object, digits: int = DIGITS) -> str:
     str
         E.g. ``"2597"`` for 2597.02, ``"12350"`` for 12345.6, ``"0.0002"`` for 2e-4,
         ``"3.307e+09"`` for 3306878307.0, ``"inf"`` for infinity.
+
+    Raises
+    ------
+    TypeError
+        When ``value`` is no number (a string or None read from a file is not printed as one).
     """
-    if isinstance(value, bool) or not isinstance(value, int | float):
-        return str(value)
-    if isinstance(value, int):
-        return str(value)
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"not a number: {value!r}")
+    if isinstance(value, numbers.Integral):
+        return str(int(value))
+    value = float(value)
     text = f"{value:.{digits}g}"
     if "e" in text and math.isfinite(value) and abs(value) < _LARGE and abs(value) >= 1:
         # 'g' switches to an exponent at 10**digits; write the rounded number out instead

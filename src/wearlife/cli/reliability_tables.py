@@ -11,8 +11,11 @@ from wearlife.formatting import format_number
 from wearlife.reliability.study import ReliabilityStudy
 
 
-def _num(value: float | None, fmt: str) -> str:
-    return "n/a" if value is None else format(value, fmt)
+def _num(value: float | None, fmt: str | None = None) -> str:
+    """``value`` in ``fmt``, by default :func:`format_number`'s figures; ``n/a`` for None."""
+    if value is None:
+        return "n/a"
+    return format_number(value) if fmt is None else format(value, fmt)
 
 
 def _probabilities(study: ReliabilityStudy, spec: ReliabilitySection) -> None:
@@ -94,7 +97,7 @@ def _maintenance(study: ReliabilityStudy) -> None:
             f"replacement interval for P(failure before replacement) <= "
             f"{r['failure_probability']:g}: {format_number(r['interval_hours'])} h (MC, interval "
             f"{format_number(lo)}-{format_number(hi)} h; FORM "
-            f"{format_number(r['interval_hours_form'])} h)"
+            f"{_num(r['interval_hours_form'])} h)"
         )
     if "service" in m:
         s = m["service"]
