@@ -6,10 +6,10 @@ top flank, c the side clearance. The downward force on the ring (eqs. 3.39-3.41)
 .. math:: F = \\frac{\\pi D_r W_r}{2}\\,(P_1 - P_2) - m_r\\,\\ddot s
 
 with s the piston position (positive down, :mod:`wearlife.engine.kinematics`). Sign note: the
-seed prints ``+ m_r a_p``; in the piston's frame the inertia (d'Alembert) force is
+thesis prints ``+ m_r a_p``; in the piston's frame the inertia (d'Alembert) force is
 -m_r a_p, which lifts the ring to the top flank near TDC where the piston decelerates upward,
 as the thesis' Figs. 3.9-3.12 show. Groove oil damping and wall friction are neglected, as in the
-seed. The ring moves freely between the flanks (m_r z'' = -F) and stops, without rebound, on
+thesis. The ring moves freely between the flanks (m_r z'' = -F) and stops, without rebound, on
 the flank it hits, staying there while F presses it on.
 
 Pressure behind the ring: P1 when it seats on the bottom flank (the groove's back is open to

@@ -83,7 +83,7 @@ __all__ = [
 #: (seed: 5.34e4, printed with a factor y that does not belong there; module docstring).
 PARTICLES_CONSTANT = MICROCURIE / math.log(2.0)
 #: Constant of eq. (A.6): seconds per (count / (branching ratio x µCi x efficiency)),
-#: 1 / 3.7e4 = 2.70e-5 (seed prints 2.70e5: exponent sign lost).
+#: 1 / 3.7e4 = 2.70e-5 (the thesis prints 2.70e5: exponent sign lost).
 COUNT_TIME_CONSTANT = 1.0 / MICROCURIE
 
 
