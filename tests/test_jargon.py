@@ -19,7 +19,8 @@ from wearlife.cli.commands import COMMANDS, load
 ROOT = Path(__file__).resolve().parents[1]
 JARGON = re.compile(
     r"\bseed[ _-]?[12]\b|\bseed[12]|\bthe seed(?!s| of|\s*\d)"
-    r"|(?<!-)\bseed (figs?|tables?|eqs?|sec)\.?\s*\(?\d|\bissues?\b|\.\./shared|/work/"
+    r"|(?<!-)\bseed (figs?|tables?|eqs?|sec)\.?\s*\(?\d|\bseed's|\bseed prints"
+    r"|\bissues?\b|\.\./shared|/work/"
     r"|shared/reference|/home/|/tmp/",
     re.IGNORECASE,
 )
@@ -50,6 +51,8 @@ def test_the_pattern_finds_nicknames_and_spares_random_seeds():
         "seed1_comparison",
         "the issue's 8 bands",
         "as the seed evaluates it",
+        "the seed's printed eq. A.4",
+        "seed prints 2.70e5",
     ):
         assert JARGON.search(bad), bad
     for good in (
