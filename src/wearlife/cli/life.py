@@ -1,4 +1,8 @@
-"""``wearlife life``: time to the wear limit from K, p, v and Delta h (Yang, Hals & Moan eq. 24)."""
+"""``wearlife life``: time to the wear limit from K, p, v and Delta h (Yang, Hals & Moan eq. 24).
+
+The command's body imports the library it calls, so ``wearlife life --help`` (which reads
+only the signature) loads none of the numerical stack.
+"""
 
 from __future__ import annotations
 
@@ -8,10 +12,8 @@ import typer
 
 from wearlife.cli import options
 from wearlife.cli.app import app, console
-from wearlife.config.guards import check_plausible
 from wearlife.constants import SECONDS_PER_HOUR
-from wearlife.reliability.life import time_to_wear_limit
-from wearlife.results import dumps_strict
+from wearlife.formatting import format_number
 
 
 @app.command()
@@ -28,6 +30,10 @@ def life(
     ),
 ) -> None:
     """Print the time to the wear limit t_max = Delta h / (K p v) + t0 in hours."""
+    from wearlife.config.guards import check_plausible
+    from wearlife.reliability.life import time_to_wear_limit
+    from wearlife.results import dumps_strict
+
     for field, value in (  # named as the library names them in its own errors
         ("wear_coefficient", wear_coefficient),
         ("contact_pressure", contact_pressure),
@@ -48,6 +54,7 @@ def life(
         typer.echo(dumps_strict(estimate.as_dict()))
     else:
         console.print(
-            f"{estimate.hours:.0f} h  (wear rate {estimate.wear_rate_m_per_h:.4g} m/h)",
+            f"{format_number(estimate.hours)} h  "
+            f"(wear rate {format_number(estimate.wear_rate_m_per_h)} m/h)",
             highlight=False,
         )

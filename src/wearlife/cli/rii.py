@@ -1,7 +1,8 @@
 """``wearlife rii ...``: radioactive-ion-implantation measurement calculator (MSU thesis, app. A).
 
 Activities are given in µCi at this boundary (option names end in ``-uci``) and converted to
-becquerel once; everything else is SI (seconds, metres) or a fraction.
+becquerel once; everything else is SI (seconds, metres) or a fraction. The calculator is plain
+Python; only ``--json`` loads the results module (and with it numpy), so ``--help`` stays light.
 """
 
 from __future__ import annotations
@@ -11,13 +12,12 @@ from typing import Any
 
 import typer
 
-from wearlife.cli.app import app, console
+from wearlife.cli.app import Typer, app, console
 from wearlife.constants import MICROCURIE
 from wearlife.errors import InputError, check_positive
 from wearlife.measurement import rii
-from wearlife.results import dumps_strict
 
-rii_app = typer.Typer(
+rii_app = Typer(
     help="Radioactive-ion-implantation wear measurement: implant, count time, sensitivity.",
     no_args_is_help=True,
 )
@@ -62,6 +62,8 @@ def _becquerel(activity_uci: float) -> float:
 
 def _emit(data: dict[str, float], as_json: bool, text: str) -> None:
     if as_json:
+        from wearlife.results import dumps_strict
+
         typer.echo(dumps_strict(data))
     else:
         console.print(text, highlight=False)
@@ -91,9 +93,10 @@ def particles(
             half_life=half_life_s,
             branching_ratio=branching_ratio,
         )
-        data["particles_seed_printed_a4"] = printed
+        data["particles_as_printed_a4"] = printed
         text += (
-            f"  (seed's printed eq. A.4, N = 5.34e4 y alpha t_half: {printed:.4g}, y times fewer)"
+            f"  (the thesis' printed eq. A.4, N = 5.34e4 y alpha t_half: {printed:.4g}, "
+            "y times fewer)"
         )
     _emit(data, as_json, text)
 
