@@ -45,6 +45,8 @@ LIGHT_HELP = (
     ["hydro"],
     ["hydro", "import"],
     ["hydro", "response"],
+    ["sweep"],
+    ["reliability"],
 )
 
 

@@ -34,7 +34,7 @@ LAYERS: tuple[frozenset[str], ...] = tuple(
         "plots report",
         "wec",
         "hydro waves hydraulics tribology engine wear dynamics measurement control",
-        "results records stats residuals outdir progress interrupts",
+        "results records stats residuals outdir progress interrupts formatting",
         "errors constants",
     )
 )

@@ -1,8 +1,13 @@
-"""``wearlife sweep`` and ``wearlife reliability``: long-term and probabilistic seal life."""
+"""``wearlife sweep`` and ``wearlife reliability``: long-term and probabilistic seal life.
+
+The sweep machinery is imported when a command runs, so ``wearlife sweep --help`` and
+``wearlife reliability --help`` load none of the numerical stack.
+"""
 
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import typer
 from rich.markup import escape
@@ -10,16 +15,21 @@ from rich.table import Table
 
 from wearlife.cli import options
 from wearlife.cli.app import app, console, err_console, print_table
-from wearlife.cli.reliability_tables import print_reliability
-from wearlife.config import load_case
 from wearlife.constants import SECONDS_PER_HOUR
-from wearlife.reliability.long_term import LongTermLife
-from wearlife.reliability.operating_window import END_STOP_CONTACTS, MODES, OperatingWindow
-from wearlife.sweep.run import SweepRun, check_sweep_options, run_reliability, run_sweep
+from wearlife.formatting import format_number
+
+if TYPE_CHECKING:
+    from wearlife.reliability.long_term import LongTermLife
+    from wearlife.reliability.operating_window import OperatingWindow
+    from wearlife.sweep.run import SweepRun
 
 
 def _print_top(lt: LongTermLife, n: int) -> None:
-    table = Table(title=f"long-term life {lt.life.hours:.6g} h; top contributors to the wear")
+    from wearlife.reliability.operating_window import END_STOP_CONTACTS
+
+    table = Table(
+        title=f"long-term life {format_number(lt.life.hours)} h; top contributors to the wear"
+    )
     headers = (
         "Hs [m]",
         f"{lt.diagram.period_kind} [s]",
@@ -56,11 +66,13 @@ def _end_stops_caption(window: OperatingWindow) -> str:
 
 
 def _print_window(window: OperatingWindow) -> None:
+    from wearlife.reliability.operating_window import MODES
+
     hi = "" if window.survival_hs is None else f"{window.survival_hs:g} m"
     table = Table(
         title=f"operating window: Hs {window.cut_in_hs:g} m to {hi or 'any'}; survival "
-        f"{window.survival_motion}; life {window.life_calendar_hours:.6g} h calendar, "
-        f"{window.life_operating_hours:.6g} h operating",
+        f"{window.survival_motion}; life {format_number(window.life_calendar_hours)} h calendar, "
+        f"{format_number(window.life_operating_hours)} h operating",
         caption=_end_stops_caption(window),
     )
     for name in ("window", "probability", "energy share", "wear share"):
@@ -151,6 +163,9 @@ def sweep(
     force: bool = options.FORCE,
 ) -> None:
     """Run the case's state model in every sea state; write long-term life and plots."""
+    from wearlife.config import load_case
+    from wearlife.sweep.run import check_sweep_options, run_sweep
+
     check_sweep_options(
         workers=workers,
         scheduler=scheduler,
@@ -212,6 +227,10 @@ def reliability(
     overwrite: bool = typer.Option(False, "--overwrite", help="Replace a non-empty folder."),
 ) -> None:
     """Probabilistic life from a finished sweep: MC and FORM P(T < t), R(t), life at target R."""
+    from wearlife.cli.reliability_tables import print_reliability
+    from wearlife.config import load_case
+    from wearlife.sweep.run import run_reliability
+
     done = run_reliability(load_case(case_file), sweep_dir, output, overwrite=overwrite)
     print_reliability(done.study, done.spec)
     source = done.summary["aggregates"]["source"]

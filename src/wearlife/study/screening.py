@@ -28,10 +28,10 @@ import numpy as np
 from scipy import stats
 
 from wearlife.cases.wec import sea_state_for
+from wearlife.cases.wec_settings import N_OMEGA, state_controls
 from wearlife.config.wec import KIND, pto_from_config
 from wearlife.constants import RHO_SEAWATER, SECONDS_PER_HOUR
 from wearlife.control.hydraulic_linearisation import Linearisation, linearise
-from wearlife.control.wec_settings import N_OMEGA, state_controls
 from wearlife.errors import InputError
 from wearlife.hydro.buoy import case_hydrodynamics
 from wearlife.reliability.long_term import operates
