@@ -24,9 +24,9 @@ from wearlife.hydro.frequency_response import LinearPTO as FrequencyPTO
 from wearlife.hydro.frequency_response import frequency_response
 from wearlife.hydro.load import load_hydrodynamics
 from wearlife.waves.sea import regular_sea
+from wearlife.wec.forces import LinearPTO
 from wearlife.wec.model import Excitation, WecMachine, simulate
 from wearlife.wec.multibody import excitation_forces, multibody
-from wearlife.wec.relative_pto import RelativeLinearPTO
 
 EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "rm3_linear.toml"
 DOFS = ["float__Heave", "spar__Heave"]
@@ -66,7 +66,7 @@ def periods() -> None:
             force = excitation_forces(ds, DOFS, regular_sea(2.0, period), grid, 10 * period)
             machine = WecMachine(
                 body=body,
-                components=(RelativeLinearPTO(dof=DOFS[0], other=DOFS[1], damping=DAMPING),),
+                components=(LinearPTO(dof=DOFS[0], other=DOFS[1], damping=DAMPING),),
                 excitation=Excitation(dt=dt, force=force),
             )
             r = simulate(machine, duration=duration, dt=dt, output_dt=dt)

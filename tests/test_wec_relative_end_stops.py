@@ -1,7 +1,5 @@
-"""End stops on the PTO stroke of a two-body WEC (wearlife.wec.relative_end_stops).
+"""End stops on the PTO stroke of a two-body WEC (EndStopsComponent mounted between two DOFs).
 
-* on the fixed reference (no second DOF) the relative component is the run of the single-DOF
-  :class:`EndStopsComponent` (the sphere dropped onto its lower stop) to 1e-12;
 * its kernel puts +f on the first DOF and -f on the second, f the contact law's force at the
   relative position and velocity (Newton's third law);
 * the hydraulic RM3 (examples/rm3_hydraulic.toml) shortened to 300 s with its cylinder cut to
@@ -27,15 +25,9 @@ from wearlife.cases import run_case, wec_bodies
 from wearlife.config import parse_case
 from wearlife.dynamics.end_stops import EndStops, end_stop_force
 from wearlife.errors import InputError
-from wearlife.hydro.coefficients import hemisphere
-from wearlife.hydro.hydrostatics import displaced_mass
-from wearlife.hydro.state_space import fit_radiation_state_space
 from wearlife.waves.scatter import SeaState
-from wearlife.wec.body import Body
-from wearlife.wec.end_stops import CUSHION_LENGTH, EndStopsComponent
-from wearlife.wec.hydrostatics import SphereHydrostatics
-from wearlife.wec.model import WecMachine, simulate
-from wearlife.wec.relative_end_stops import RelativeEndStopsComponent, relative_end_stops_kernel
+from wearlife.wec.end_stops import CUSHION_LENGTH, EndStopsComponent, end_stops_kernel
+from wearlife.wec.model import simulate
 
 ROOT = Path(__file__).resolve().parents[1]
 HYDRAULIC = ROOT / "examples" / "rm3_hydraulic.toml"
@@ -47,37 +39,17 @@ LONG_TERM = {"duration": 300.0, "stats_window": [100.0, 300.0], "seed": SEED}
 STATE = SeaState(hs=2.5, period=8.0, period_kind="Tp")
 
 
-def _sphere_decay(component) -> object:
-    coeffs = hemisphere(5.0)
-    body = Body.heave_from_fit(
-        mass=displaced_mass(5.0), coeffs=coeffs, rad=fit_radiation_state_space(coeffs, 6)
-    )
-    machine = WecMachine(body=body, components=(component, SphereHydrostatics.still_water(5.0, 20)))
-    return simulate(machine, duration=20.0, dt=0.005, output_dt=0.01, initial_position=3.0)
-
-
-def test_fixed_reference_is_the_single_dof_component():
-    single = _sphere_decay(EndStopsComponent(stops=STOPS))
-    relative = _sphere_decay(RelativeEndStopsComponent(stops=STOPS, dof="body__Heave"))
-    assert single.position.min() < STOPS.lower  # the stop engages
-    np.testing.assert_allclose(relative.position, single.position, rtol=0, atol=1e-12)
-    np.testing.assert_allclose(relative.velocity, single.velocity, rtol=0, atol=1e-12)
-    a, b = single.energy_balance(), relative.energy_balance()
-    assert b["losses"]["end_stop_loss"] == pytest.approx(a["losses"]["end_stop_loss"], rel=1e-12)
-    assert a["losses"]["end_stop_loss"] > 1e5
-
-
 @pytest.mark.parametrize(("xa", "xb", "va", "vb"), [(2.0, -1.5, 0.3, -0.4), (-1.0, 1.0, -1, 2)])
 def test_kernel_forces_are_equal_and_opposite(xa, xb, va, vb):
     """n = 3 DOFs, stops between DOF 2 and DOF 0; DOF 1 untouched."""
     n = 3
-    comp = RelativeEndStopsComponent(stops=STOPS, dof="c", other="a")
+    comp = EndStopsComponent(stops=STOPS, dof="c", other="a")
     body = type("B", (), {"dof_index": lambda self, d: "abc".index(d)})()
     p = comp.parameters(body)
     aux = np.zeros(3 * n + 3)
     aux[[2, 0, n + 2, n]] = xa, xb, va, vb
     aux[2 * n : 3 * n] = 5.0  # forces of other components, kept
-    relative_end_stops_kernel(0.0, np.zeros(0), p, np.zeros(0), aux, n, 0, 0, 3 * n)
+    end_stops_kernel(0.0, np.zeros(0), p, np.zeros(0), aux, n, 0, 0, 3 * n)
     lower, upper, k, c, expo, law = STOPS.kernel_args()
     f, _ = end_stop_force(xa - xb, va - vb, lower, upper, k, c, expo, int(law))
     assert f != 0.0

@@ -1,4 +1,4 @@
-"""The hydraulic PTO between the RM3 float and spar (wearlife.wec.relative_hydraulic_pto)."""
+"""The hydraulic PTO mounted between the RM3 float and spar (wearlife.wec.hydraulic_pto)."""
 
 from __future__ import annotations
 
@@ -13,7 +13,6 @@ from wearlife.waves.sea import regular_sea
 from wearlife.wec.hydraulic_pto import HydraulicPTO
 from wearlife.wec.model import Excitation, WecMachine, simulate
 from wearlife.wec.multibody import excitation_forces, multibody
-from wearlife.wec.relative_hydraulic_pto import RelativeHydraulicPTO
 
 DOFS = ["float__Heave", "spar__Heave"]
 
@@ -34,22 +33,13 @@ def _run(rm3, dofs, pto, *, height=0.3, period=8.0, duration=64.0, dt=0.01):
     return simulate(machine, duration=duration, dt=dt, output_dt=0.05)
 
 
-def test_to_fixed_reference_equals_hydraulic_pto(rm3):
-    """``other = None``: the same run as HydraulicPTO on the float alone."""
-    one = ["float__Heave"]
-    a = _run(rm3, one, RelativeHydraulicPTO(pto=paper_pto(), dof=one[0]), duration=32.0)
-    b = _run(rm3, one, HydraulicPTO(pto=paper_pto(), dof=one[0]), duration=32.0)
-    np.testing.assert_allclose(a.position, b.position, rtol=0, atol=1e-12)
-    np.testing.assert_allclose(a.output("pto.pressure_a"), b.output("pto.pressure_a"), rtol=1e-12)
-
-
 def test_between_bodies_energy_and_oil(rm3):
     """Float and spar with the cylinder between them: energy budget < 1 %, oil volume 1e-9.
 
     The spar takes the reaction: its force is minus the float's (Newton's third law), and
     the seal slides at the relative velocity.
     """
-    r = _run(rm3, DOFS, RelativeHydraulicPTO(pto=paper_pto(), dof=DOFS[0], other=DOFS[1]))
+    r = _run(rm3, DOFS, HydraulicPTO(pto=paper_pto(), dof=DOFS[0], other=DOFS[1]))
     budget = r.energy_balance()
     assert abs(budget["relative_residual"]) < 0.01
     assert budget["generator"] > 0.0

@@ -1,8 +1,9 @@
 """Two bodies in the time domain (RM3 float and spar) against the frequency-domain solver.
 
 The time-domain core (one Cummins body over both heave DOFs with the MIMO radiation fit and
-its coupling pairs, :mod:`wearlife.wec.multibody`; the PTO between them,
-:mod:`wearlife.wec.relative_pto`) is checked against the independent 2x2 impedance solve of
+its coupling pairs, :mod:`wearlife.wec.multibody`; the
+:class:`~wearlife.wec.forces.LinearPTO` mounted between them) is checked against the
+independent 2x2 impedance solve of
 :mod:`wearlife.hydro.frequency_response` (Falnes, *Ocean Waves and Oscillating Systems*,
 ch. 5), with and without the inter-body coupling terms.
 """
@@ -22,7 +23,6 @@ from wearlife.waves.sea import regular_sea
 from wearlife.wec.forces import LinearPTO
 from wearlife.wec.model import Excitation, WecMachine, simulate
 from wearlife.wec.multibody import excitation_forces, multibody
-from wearlife.wec.relative_pto import RelativeLinearPTO
 
 DOFS = ["float__Heave", "spar__Heave"]
 DAMPING = 1.2e6  # N s/m, WEC-Sim RM3
@@ -63,7 +63,7 @@ def _run(rm3, body, period, *, steps=STEPS_PER_PERIOD, height=2.0):
     force = excitation_forces(ds, DOFS, regular_sea(height, period), grid, RAMP_PERIODS * period)
     machine = WecMachine(
         body=body,
-        components=(RelativeLinearPTO(dof=DOFS[0], other=DOFS[1], damping=DAMPING),),
+        components=(LinearPTO(dof=DOFS[0], other=DOFS[1], damping=DAMPING),),
         excitation=Excitation(dt=dt, force=force),
     )
     r = simulate(machine, duration=duration, dt=dt, output_dt=dt)
@@ -118,27 +118,3 @@ def test_step_convergence(rm3, bodies):
     coarse, _, _ = _run(rm3, bodies[True], 8.0, steps=200)
     fine, _, _ = _run(rm3, bodies[True], 8.0, steps=400)
     np.testing.assert_allclose(coarse, fine, rtol=1e-3)
-
-
-def test_pto_to_fixed_reference_equals_one_dof_pto(rm3):
-    """``other = None`` is the fixed reference: the same run as the one-DOF LinearPTO."""
-    ds, masses = rm3
-    body, _ = multibody(ds, masses=masses, dofs=["float__Heave"], order=4)
-    dt, duration = 0.02, 40.0
-    grid = np.arange(round(duration / dt) + 2) * dt
-    force = excitation_forces(ds, ["float__Heave"], regular_sea(2.0, 8.0), grid, 16.0)
-    runs = [
-        simulate(
-            WecMachine(body=body, components=(pto,), excitation=Excitation(dt=dt, force=force)),
-            duration=duration,
-            dt=dt,
-            output_dt=0.1,
-        )
-        for pto in (
-            RelativeLinearPTO(dof="float__Heave", damping=DAMPING, stiffness=1e5),
-            LinearPTO(damping=DAMPING, stiffness=1e5),
-        )
-    ]
-    np.testing.assert_allclose(runs[0].position, runs[1].position, rtol=0, atol=1e-12)
-    # LinearPTO reports the force on the body, -F
-    np.testing.assert_allclose(-runs[0].output("pto.force"), runs[1].output("pto.force"), atol=1e-6)

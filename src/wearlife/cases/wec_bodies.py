@@ -3,15 +3,15 @@
 ``[[bodies]]`` -> one hydrodynamics dataset (their coupling kept) -> one Cummins body over all
 their DOFs with the MIMO radiation fit (:func:`wearlife.wec.multibody.multibody`) -> the PTO
 between the two ``pto.between`` ends, on the one WEC kernel and solver: the linear
-:class:`~wearlife.wec.relative_pto.RelativeLinearPTO` (``pto.kind = "linear"``) or the
-hydraulic PTO of Yang, Hals & Moan on the relative motion,
-:class:`~wearlife.wec.relative_hydraulic_pto.RelativeHydraulicPTO` (``"hydraulic"``) ->
+:class:`~wearlife.wec.forces.LinearPTO` (``pto.kind = "linear"``) or the
+hydraulic PTO of Yang, Hals & Moan, :class:`~wearlife.wec.hydraulic_pto.HydraulicPTO`
+(``"hydraulic"``), each mounted on the relative motion (:mod:`wearlife.wec.mount`) ->
 per-body and relative (stroke) statistics, the energy budget, the frequency-domain
 prediction of a regular wave with a linear PTO beside them, and (with a ``[wear]`` table)
 the piston-seal wear from the relative motion (:func:`wearlife.wear.motion.analyse_motion`;
 with the hydraulic PTO the contact pressure is its seal normal force over the contact area).
 An ``[end_stops]`` table adds cushioned stroke limits on the PTO's relative motion
-(:class:`~wearlife.wec.relative_end_stops.RelativeEndStopsComponent`), with their contacts in
+(:class:`~wearlife.wec.end_stops.EndStopsComponent` on the same mount), with their contacts in
 the summary's ``end_stops`` and a sweep's extras.
 
 :func:`state_model` runs the case in one sea state of a scatter diagram for ``wearlife
@@ -53,13 +53,12 @@ from wearlife.waves.scatter import SeaState
 from wearlife.waves.sea import ramp_factor, sea_of
 from wearlife.waves.synthesis import WaveComponents, warn_if_repeating
 from wearlife.wear.motion import MotionWearAnalysis, analyse_motion
-from wearlife.wec.hydraulic_pto import accumulator_check
+from wearlife.wec.end_stops import EndStopsComponent
+from wearlife.wec.forces import LinearPTO
+from wearlife.wec.hydraulic_pto import HydraulicPTO, accumulator_check
 from wearlife.wec.large_motion import end_stop_contacts, end_stop_summary
 from wearlife.wec.model import Excitation, WecMachine, WecResult, simulate
 from wearlife.wec.multibody import excitation_forces, multibody
-from wearlife.wec.relative_end_stops import RelativeEndStopsComponent
-from wearlife.wec.relative_hydraulic_pto import RelativeHydraulicPTO
-from wearlife.wec.relative_pto import RelativeLinearPTO
 
 __all__ = ["KIND", "BodiesModel", "analyse_wear", "model_from_config", "run", "state_model"]
 
@@ -129,9 +128,9 @@ def model_from_config(
     hydraulic = None
     if cfg.pto.kind == "hydraulic":
         hydraulic = pto_from_config(cfg.pto.hydraulic())
-        component = RelativeHydraulicPTO(pto=hydraulic, dof=dof, other=other)
+        component = HydraulicPTO(pto=hydraulic, dof=dof, other=other)
     else:
-        component = RelativeLinearPTO(
+        component = LinearPTO(
             dof=dof,
             other=other,
             damping=float(cfg.pto.damping),
@@ -140,7 +139,7 @@ def model_from_config(
     stops = cfg.stops()
     components = (component,)
     if stops is not None:
-        components += (RelativeEndStopsComponent(stops=stops, dof=dof, other=other),)
+        components += (EndStopsComponent(stops=stops, dof=dof, other=other),)
     edt = cfg.solver.excitation_dt or cfg.solver.dt
     grid = np.arange(round(sea_cfg.duration / edt) + 2) * edt
     force = excitation_forces(ds, dofs, sea, grid, sea_cfg.ramp)
@@ -356,7 +355,7 @@ def run(loaded: LoadedCase) -> CaseResult:
             "seal_friction_force": ("time", response.output("pto.friction_force")),
         }
     else:
-        pto_force = response.output("pto.force")
+        pto_force = -response.output("pto.force")
         power = response.output("pto.pto")
         force_name = "PTO force F = c v_r + k x_r (-F on the first body, +F on the second)"
         extra_vars = {}

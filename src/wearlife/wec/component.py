@@ -24,6 +24,11 @@ Roles of outputs in the energy budget (:meth:`wearlife.wec.model.WecResult.energ
 ``"input"`` (power into the machine), ``"useful"`` (delivered power), ``"loss"``
 (dissipated), ``"internal"`` (a power between parts, integrated but not in the budget),
 ``"stored"`` (an energy, whose change is in the budget) and ``"signal"`` (anything else).
+
+Outputs also carry **tags** (:data:`TAGS`), what an output *is* independently of the
+component that writes it, so that the wear, the plots and the checks find the seal's normal
+force or a PTO's absorbed power by tag rather than by component and output name
+(:meth:`wearlife.wec.model.WecResult.tagged`).
 """
 
 from __future__ import annotations
@@ -38,6 +43,19 @@ import numpy as np
 POWER_ROLES = ("input", "useful", "loss", "internal")
 ROLES = (*POWER_ROLES, "stored", "signal")
 
+#: output tags: what an output is, for whoever needs it whatever the component
+TAGS = {
+    "pto_force": "force of a PTO along its mount, on the mount's first DOF [N or N m]",
+    "stroke": "relative position of a PTO's mount, x_a - x_b [m or rad]",
+    "stroke_velocity": "relative velocity of a PTO's mount, v_a - v_b [m/s or rad/s]",
+    "absorbed_power": "power a PTO takes from the bodies [W]",
+    "seal_normal_force": "normal force of a piston seal on its bore [N]",
+    "sealed_pressure": "pressure difference across a piston seal [Pa]",
+    "chamber_pressure": "pressure of a cylinder chamber [Pa]",
+    "accumulator_pressure": "gas pressure of an accumulator [Pa]",
+    "contact_force": "end-stop contact force [N]",
+}
+
 
 @dataclass(frozen=True)
 class State:
@@ -51,12 +69,18 @@ class State:
 
 @dataclass(frozen=True)
 class Output:
-    """A component output: name, units, role in the energy budget, positivity."""
+    """A component output: name, units, role in the energy budget, positivity, tags."""
 
     name: str
     units: str
     role: str = "signal"
     positive: bool = False
+    tags: tuple[str, ...] = ()
+
+    def __post_init__(self) -> None:
+        unknown = [t for t in self.tags if t not in TAGS]
+        if unknown:
+            raise ValueError(f"output {self.name!r}: unknown tag(s) {unknown}; see TAGS")
 
 
 class Component(Protocol):

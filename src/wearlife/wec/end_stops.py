@@ -1,6 +1,7 @@
 r"""End stops of the PTO stroke as a WEC component (:mod:`wearlife.wec.component`).
 
-Wraps the cushioned end-stop law of :mod:`wearlife.dynamics.end_stops` on one body DOF:
+Wraps the cushioned end-stop law of :mod:`wearlife.dynamics.end_stops` on its mount
+(:mod:`wearlife.wec.mount`: one DOF, or the stroke of two):
 force :math:`F = -F_c` beyond the upper stop and :math:`+F_c` below the lower one, with the
 contact force :math:`F_c(\delta, \dot\delta)` of the chosen law (linear Kelvin–Voigt,
 Hunt & Crossley 1975, or a hydraulic cushion). Energy: the dissipated power
@@ -27,6 +28,7 @@ from numba import njit
 
 from wearlife.dynamics.end_stops import EndStops, count_contacts, end_stop_force
 from wearlife.wec.component import Output, State
+from wearlife.wec.mount import Mounted, mount_force, mount_motion
 
 #: the default stops engage this far before the ends of the stroke [m], so that the
 #: cushion's penetration (about v0 sqrt((M + A_inf)/k) = 0.6 m at 3 m/s for k = 1e7 N/m,
@@ -40,32 +42,35 @@ DEFAULT_DAMPING = {"linear": 2.0e6, "hunt_crossley": 0.5, "hydraulic": 5.0e5}
 
 @njit(inline="always")
 def end_stops_kernel(t, y, p, dy, aux, n, s0, p0, a0):
-    """End-stop force on DOF p[0]; outputs force, dissipated power, stored elastic energy."""
-    k = int(p[p0])
-    x = aux[k]
-    v = aux[n + k]
-    lower = p[p0 + 1]
-    upper = p[p0 + 2]
-    stiff = p[p0 + 3]
-    expo = p[p0 + 5]
-    f, d = end_stop_force(x, v, lower, upper, stiff, p[p0 + 4], expo, int(p[p0 + 6]))
+    """End-stop force on the mount; outputs force, dissipated power, stored elastic energy."""
+    x, v = mount_motion(p, p0, aux, n)
+    lower = p[p0 + 2]
+    upper = p[p0 + 3]
+    stiff = p[p0 + 4]
+    expo = p[p0 + 6]
+    f, d = end_stop_force(x, v, lower, upper, stiff, p[p0 + 5], expo, int(p[p0 + 7]))
     delta = max(x - upper, 0.0) + max(lower - x, 0.0)
-    aux[2 * n + k] += f
+    mount_force(p, p0, aux, n, f)
     aux[a0] = f
     aux[a0 + 1] = d
     aux[a0 + 2] = stiff * delta ** (expo + 1.0) / (expo + 1.0)
 
 
 @dataclass(frozen=True, kw_only=True)
-class EndStopsComponent:
-    """Cushioned stroke limits ``stops`` on DOF ``dof`` (heave relative to the mean position)."""
+class EndStopsComponent(Mounted):
+    """Cushioned stroke limits ``stops`` on the mount's x_r (relative to the mean position).
+
+    On one DOF (``other = None``) the stops hold that DOF's excursion; between two
+    (``other``) they hold the PTO stroke x_a - x_b, as the cylinder's end caps do between
+    float and spar, +f on ``dof`` and -f on ``other``; the pair does work f v_r on the
+    bodies, so the dissipated power and the stored elastic energy close the budget.
+    """
 
     stops: EndStops
-    dof: str | None = None
     name: str = "end_stops"
 
     outputs = (
-        Output("force", "N"),
+        Output("force", "N", tags=("contact_force",)),
         Output("end_stop_loss", "W", "loss"),
         Output("end_stop", "J", "stored"),
     )
@@ -77,9 +82,9 @@ class EndStopsComponent:
         return ()
 
     def parameters(self, body) -> np.ndarray:
-        """[DOF index, lower, upper, k, c, n, law code]."""
+        """[mount, lower, upper, k, c, n, law code]."""
         lower, upper, k, c, n, law = self.stops.kernel_args()
-        return np.array([body.dof_index(self.dof), lower, upper, k, c, n, law], dtype=float)
+        return np.concatenate([self.mount_parameters(body), [lower, upper, k, c, n, law]])
 
     def initial_state(self, body, x0: np.ndarray) -> np.ndarray:
         """No states."""

@@ -1,68 +1,72 @@
 r"""State-free force components: linear PTO, Morison (quadratic) drag, mooring spring.
 
-Each acts on one body DOF (X, V) and follows :mod:`wearlife.wec.component`:
+Each acts along its mount (:mod:`wearlife.wec.mount`: one DOF, or the relative motion
+:math:`x_r = X_a - X_b`, :math:`v_r = V_a - V_b` of two) and follows
+:mod:`wearlife.wec.component`:
 
-* :class:`LinearPTO` — damper and spring, :math:`F = -c V - k X`; the damper power
-  :math:`c V^2` is the delivered (useful) power, the spring stores :math:`\tfrac12 k X^2`;
-* :class:`QuadraticDrag` — Morison drag :math:`F = -B_q |V| V` with
-  :math:`B_q = \tfrac12 \rho C_d A_p` (Morison et al. 1950), dissipating :math:`B_q |V|^3`;
-* :class:`MooringSpring` — a linear mooring line, :math:`F = -k X`, storing
-  :math:`\tfrac12 k X^2`.
+* :class:`LinearPTO` — damper and spring, :math:`f = -c\,v_r - k\,x_r` on ``a`` (and
+  :math:`-f` on ``b``; Falnes, *Ocean Waves and Oscillating Systems*, ch. 5, the two-body
+  point absorber; WEC-Sim's translational PTO); the damper power :math:`c\,v_r^2` is the
+  delivered (useful) power, the spring stores :math:`\tfrac12 k x_r^2`;
+* :class:`QuadraticDrag` — Morison drag :math:`f = -B_q |v_r| v_r` with
+  :math:`B_q = \tfrac12 \rho C_d A_p` (Morison et al. 1950), dissipating :math:`B_q |v_r|^3`;
+* :class:`MooringSpring` — a linear mooring line to the sea bed (or between two bodies),
+  :math:`f = -k\,x_r`, storing :math:`\tfrac12 k x_r^2`.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 from numba import njit
 
 from wearlife.errors import check_nonnegative
 from wearlife.wec.component import Output, State
+from wearlife.wec.mount import Mounted, mount_force, mount_motion
 
 
 @njit(inline="always")
 def linear_pto_kernel(t, y, p, dy, aux, n, s0, p0, a0):
-    """F = −c V − k X on DOF p[0]; outputs force, damper power, spring energy."""
-    k = int(p[p0])
-    c = p[p0 + 1]
-    stiffness = p[p0 + 2]
-    x = aux[k]
-    v = aux[n + k]
+    """F = −c v_r − k x_r on the mount; outputs force, x_r, v_r, damper power, spring energy."""
+    x, v = mount_motion(p, p0, aux, n)
+    c = p[p0 + 2]
+    stiffness = p[p0 + 3]
     f = -c * v - stiffness * x
-    aux[2 * n + k] += f
+    mount_force(p, p0, aux, n, f)
     aux[a0] = f
-    aux[a0 + 1] = c * v * v
-    aux[a0 + 2] = 0.5 * stiffness * x * x
+    aux[a0 + 1] = x
+    aux[a0 + 2] = v
+    aux[a0 + 3] = c * v * v
+    aux[a0 + 4] = 0.5 * stiffness * x * x
 
 
 @njit(inline="always")
 def quadratic_drag_kernel(t, y, p, dy, aux, n, s0, p0, a0):
-    """F = −B_q |V| V on DOF p[0]; outputs force and dissipated power."""
-    k = int(p[p0])
-    v = aux[n + k]
-    fdrag = p[p0 + 1] * abs(v) * v
-    aux[2 * n + k] -= fdrag
+    """F = −B_q |v_r| v_r on the mount; outputs force and dissipated power."""
+    _, v = mount_motion(p, p0, aux, n)
+    fdrag = p[p0 + 2] * abs(v) * v
+    mount_force(p, p0, aux, n, -fdrag)
     aux[a0] = -fdrag
     aux[a0 + 1] = fdrag * v
 
 
 @njit(inline="always")
 def mooring_spring_kernel(t, y, p, dy, aux, n, s0, p0, a0):
-    """F = −k X on DOF p[0]; outputs force and stored energy."""
-    k = int(p[p0])
-    x = aux[k]
-    f = -p[p0 + 1] * x
-    aux[2 * n + k] += f
+    """F = −k x_r on the mount; outputs force and stored energy."""
+    x, _ = mount_motion(p, p0, aux, n)
+    f = -p[p0 + 2] * x
+    mount_force(p, p0, aux, n, f)
     aux[a0] = f
-    aux[a0 + 1] = 0.5 * p[p0 + 1] * x * x
+    aux[a0 + 1] = 0.5 * p[p0 + 2] * x * x
 
 
-class _OneDofForce:
-    """Shared parts of the state-free one-DOF forces."""
+@dataclass(frozen=True, kw_only=True)
+class _MountedForce(Mounted):
+    """Shared parts of the state-free forces: no states, no force at rest."""
 
-    dof: str | None
-    name: str
+    name: str = ""
 
     @property
     def states(self) -> tuple[State, ...]:
@@ -77,34 +81,44 @@ class _OneDofForce:
         """No force at rest in the reference position."""
         return np.zeros(body.n_dof)
 
+    #: the fields the kernel reads after the mount, in order
+    coefficients: ClassVar[tuple[str, ...]] = ()
+
+    def parameters(self, body) -> np.ndarray:
+        """[mount, then the fields named in ``coefficients``]."""
+        values = [float(getattr(self, f)) for f in self.coefficients]
+        return np.concatenate([self.mount_parameters(body), np.array(values, dtype=float)])
+
 
 @dataclass(frozen=True, kw_only=True)
-class LinearPTO(_OneDofForce):
-    """Linear damper/spring PTO: damping c [N s/m], stiffness k [N/m] on DOF ``dof``."""
+class LinearPTO(_MountedForce):
+    """Linear damper/spring PTO: damping c [N s/m], stiffness k [N/m] on its mount."""
 
     damping: float = 0.0
     stiffness: float = 0.0
-    dof: str | None = None
     name: str = "pto"
 
     def __post_init__(self) -> None:
-        check_nonnegative("pto.damping", self.damping, "N s/m")
-        check_nonnegative("pto.stiffness", self.stiffness, "N/m")
+        check_nonnegative(f"{self.name}.damping", self.damping, "N s/m")
+        check_nonnegative(f"{self.name}.stiffness", self.stiffness, "N/m")
 
-    outputs = (Output("force", "N"), Output("pto", "W", "useful"), Output("spring", "J", "stored"))
+    outputs = (
+        Output("force", "N", tags=("pto_force",)),
+        Output("relative_position", "m", tags=("stroke",)),
+        Output("relative_velocity", "m/s", tags=("stroke_velocity",)),
+        Output("pto", "W", "useful", tags=("absorbed_power",)),
+        Output("spring", "J", "stored"),
+    )
     kernel = staticmethod(linear_pto_kernel)
 
-    def parameters(self, body) -> np.ndarray:
-        """[DOF index, c, k]."""
-        return np.array([body.dof_index(self.dof), self.damping, self.stiffness], dtype=float)
+    coefficients = ("damping", "stiffness")
 
 
 @dataclass(frozen=True, kw_only=True)
-class QuadraticDrag(_OneDofForce):
-    """Morison drag with coefficient B_q = ½ ρ C_d A_p [N s²/m²] on DOF ``dof``."""
+class QuadraticDrag(_MountedForce):
+    """Morison drag with coefficient B_q = ½ ρ C_d A_p [N s²/m²] on its mount."""
 
     coefficient: float
-    dof: str | None = None
     name: str = "drag"
 
     def __post_init__(self) -> None:
@@ -113,25 +127,20 @@ class QuadraticDrag(_OneDofForce):
     outputs = (Output("force", "N"), Output("viscous_drag", "W", "loss"))
     kernel = staticmethod(quadratic_drag_kernel)
 
-    def parameters(self, body) -> np.ndarray:
-        """[DOF index, B_q]."""
-        return np.array([body.dof_index(self.dof), self.coefficient], dtype=float)
+    coefficients = ("coefficient",)
 
 
 @dataclass(frozen=True, kw_only=True)
-class MooringSpring(_OneDofForce):
-    """Linear mooring stiffness k [N/m] on DOF ``dof``."""
+class MooringSpring(_MountedForce):
+    """Linear mooring stiffness k [N/m] on its mount (to the sea bed by default)."""
 
     stiffness: float
-    dof: str | None = None
     name: str = "mooring"
 
     def __post_init__(self) -> None:
-        check_nonnegative("mooring.stiffness", self.stiffness, "N/m")
+        check_nonnegative(f"{self.name}.stiffness", self.stiffness, "N/m")
 
     outputs = (Output("force", "N"), Output("mooring", "J", "stored"))
     kernel = staticmethod(mooring_spring_kernel)
 
-    def parameters(self, body) -> np.ndarray:
-        """[DOF index, k]."""
-        return np.array([body.dof_index(self.dof), self.stiffness], dtype=float)
+    coefficients = ("stiffness",)

@@ -5,8 +5,9 @@ Double-acting cylinder (chambers A, B) → four check valves in a rectifying bri
 low-pressure accumulator → back to the chambers; the piston seal rubs on the bore. The
 physics are the functions of :mod:`wearlife.hydraulics.chamber`, :mod:`~.check_valve`,
 :mod:`~.accumulator`, :mod:`~.motor` and :mod:`wearlife.tribology.seal_friction`; this module
-only connects them. The piston moves with the body DOF ``dof`` (X, V); its force on that DOF
-is :math:`F_{pto} = P_A A_A - P_B A_B - F_f(V)` (oil force minus seal friction).
+only connects them. The piston moves with its mount (:mod:`wearlife.wec.mount`: one body DOF,
+or the relative motion of two bodies), and its force along the mount is
+:math:`F_{pto} = P_A A_A - P_B A_B - F_f(V)` (oil force minus seal friction).
 
 States: ``U_A, U_B`` (chamber oil as reference volume [m³]), ``Vg_H, Vg_L`` (accumulator gas
 volumes [m³]), ``omega_m`` (motor speed [rad/s]), ``theta`` (shaft twist [rad]),
@@ -35,10 +36,11 @@ from wearlife.hydraulics.motor import motor_leakage, motor_loss_torque
 from wearlife.hydraulics.pto import PTO
 from wearlife.tribology.seal_friction import seal_friction_force, seal_normal_force
 from wearlife.wec.component import Output, State, parameter_array
+from wearlife.wec.mount import Mounted, mount_force, mount_motion
 
-#: parameter array of the kernel, in order (dotted attributes of :class:`HydraulicPTO`)
+#: parameter array of the kernel after its mount, in order (dotted attributes of
+#: :class:`HydraulicPTO`)
 PARAMETERS = (
-    "dof_index",
     "pto.cylinder.piston_area",
     "pto.cylinder.annulus_area",
     ("half_stroke", lambda c: c.pto.cylinder.stroke / 2.0),
@@ -82,13 +84,13 @@ PARAMETERS = (
 )
 
 OUTPUTS = (
-    Output("pressure_a", "Pa"),
-    Output("pressure_b", "Pa"),
-    Output("pressure_hp", "Pa"),
-    Output("pressure_lp", "Pa"),
+    Output("pressure_a", "Pa", tags=("chamber_pressure",)),
+    Output("pressure_b", "Pa", tags=("chamber_pressure",)),
+    Output("pressure_hp", "Pa", tags=("accumulator_pressure",)),
+    Output("pressure_lp", "Pa", tags=("accumulator_pressure",)),
     Output("oil_force", "N"),
     Output("friction_force", "N"),
-    Output("normal_force", "N"),
+    Output("normal_force", "N", tags=("seal_normal_force",)),
     Output("flow_ah", "m3/s"),
     Output("flow_bh", "m3/s"),
     Output("flow_la", "m3/s"),
@@ -97,7 +99,7 @@ OUTPUTS = (
     Output("volume_a", "m3", positive=True),
     Output("volume_b", "m3", positive=True),
     Output("oil_volume", "m3"),
-    Output("piston", "W", "internal"),
+    Output("piston", "W", "internal", tags=("absorbed_power",)),
     Output("seal_friction", "W", "loss"),
     Output("valves", "W", "loss"),
     Output("compressibility_exchange", "W", "loss"),
@@ -108,6 +110,8 @@ OUTPUTS = (
     Output("oil", "J", "stored"),
     Output("gas", "J", "stored"),
     Output("shaft", "J", "stored"),
+    Output("force", "N", tags=("pto_force",)),
+    Output("sealed_pressure", "Pa", tags=("sealed_pressure",)),
 )
 
 
@@ -117,43 +121,42 @@ def hydraulic_pto_kernel(t, y, prm, dy, aux, n, s0, p0, a0):
 
     The calling convention of every component kernel is :mod:`wearlife.wec.component`'s.
     """
-    k = int(prm[p0])
-    aa, ab, half, vdead = prm[p0 + 1], prm[p0 + 2], prm[p0 + 3], prm[p0 + 4]
-    beta, rho, nu = prm[p0 + 5], prm[p0 + 6], prm[p0 + 7]
+    q = p0 + 1  # the parameters after the mount: prm[q + 1] is the first
+    aa, ab, half, vdead = prm[q + 1], prm[q + 2], prm[q + 3], prm[q + 4]
+    beta, rho, nu = prm[q + 5], prm[q + 6], prm[q + 7]
     model, cd, aval, dval, rt, do, pcr, dv, drange = (
-        int(prm[p0 + 8]),
-        prm[p0 + 9],
-        prm[p0 + 10],
-        prm[p0 + 11],
-        prm[p0 + 12],
-        prm[p0 + 13],
-        prm[p0 + 14],
-        prm[p0 + 15],
-        prm[p0 + 16],
+        int(prm[q + 8]),
+        prm[q + 9],
+        prm[q + 10],
+        prm[q + 11],
+        prm[q + 12],
+        prm[q + 13],
+        prm[q + 14],
+        prm[q + 15],
+        prm[q + 16],
     )
-    p0h, v0h, p0l, v0l, gamma = prm[p0 + 17], prm[p0 + 18], prm[p0 + 19], prm[p0 + 20], prm[p0 + 21]
+    p0h, v0h, p0l, v0l, gamma = prm[q + 17], prm[q + 18], prm[q + 19], prm[q + 20], prm[q + 21]
     disp, cs, cv, cf, weps, jm = (
-        prm[p0 + 22],
-        prm[p0 + 23],
-        prm[p0 + 24],
-        prm[p0 + 25],
-        prm[p0 + 26],
-        prm[p0 + 27],
+        prm[q + 22],
+        prm[q + 23],
+        prm[q + 24],
+        prm[q + 25],
+        prm[q + 26],
+        prm[q + 27],
     )
-    ks, csh, jg, cg = prm[p0 + 28], prm[p0 + 29], prm[p0 + 30], prm[p0 + 31]
+    ks, csh, jg, cg = prm[q + 28], prm[q + 29], prm[q + 30], prm[q + 31]
     fpre, kp, dp, muc, mus, muv, vst, kst, veps = (
-        prm[p0 + 32],
-        prm[p0 + 33],
-        prm[p0 + 34],
-        prm[p0 + 35],
-        prm[p0 + 36],
-        prm[p0 + 37],
-        prm[p0 + 38],
-        prm[p0 + 39],
-        prm[p0 + 40],
+        prm[q + 32],
+        prm[q + 33],
+        prm[q + 34],
+        prm[q + 35],
+        prm[q + 36],
+        prm[q + 37],
+        prm[q + 38],
+        prm[q + 39],
+        prm[q + 40],
     )
-    xk = aux[k]
-    vk = aux[n + k]
+    xk, vk = mount_motion(prm, p0, aux, n)
     mu = rho * nu
     # chambers
     va, vb = chamber_volumes(xk, aa, ab, half, vdead)
@@ -186,7 +189,7 @@ def hydraulic_pto_kernel(t, y, prm, dy, aux, n, s0, p0, a0):
     ff = seal_friction_force(vk, fn, muc, mus, muv, vst, kst, veps)
     f_oil = pa * aa - pb * ab
     f_pto = f_oil - ff
-    aux[2 * n + k] += f_pto
+    mount_force(prm, p0, aux, n, f_pto)
     # derivatives
     dy[s0] = q_la - q_ah
     dy[s0 + 1] = q_lb - q_bh
@@ -225,26 +228,33 @@ def hydraulic_pto_kernel(t, y, prm, dy, aux, n, s0, p0, a0):
     aux[a0 + 23] = chamber_energy(ua, va, pa, beta) + chamber_energy(ub, vb, pb, beta)
     aux[a0 + 24] = gas_energy(vgh, ph, gamma) + gas_energy(vgl, pl, gamma)
     aux[a0 + 25] = 0.5 * jm * wm * wm + 0.5 * jg * wg * wg + 0.5 * ks * th * th
+    aux[a0 + 26] = f_pto
+    aux[a0 + 27] = pa - pb
 
 
 @dataclass(frozen=True, kw_only=True)
-class HydraulicPTO:
-    """The hydraulic PTO of :class:`wearlife.hydraulics.pto.PTO` acting on one body DOF.
+class HydraulicPTO(Mounted):
+    """The hydraulic PTO of :class:`wearlife.hydraulics.pto.PTO` on its mount.
+
+    The piston moves with the mount's x_r (:mod:`wearlife.wec.mount`): one body DOF, or
+    the relative motion of two (the cylinder between float and spar; the seal slides at
+    v_r), and its force :math:`F_{pto}` acts as +F on ``dof`` and -F on ``other`` (the
+    reaction on the body holding the cylinder). The piston power :math:`-F_{pto} v_r` is
+    the power the bodies deliver to the cylinder.
 
     Attributes
     ----------
     pto : PTO
         All hydraulic parameters (see each part's class for units).
-    dof : str or None
-        The body DOF the piston moves with (the body's first DOF when ``None``).
+    dof, other : str or None
+        The mount: DOF ``dof`` (the body's first when ``None``) minus DOF ``other``
+        (``None``: the fixed reference).
     name : str
         Label in state and output names.
     """
 
     pto: PTO
-    dof: str | None = None
     name: str = "pto"
-    dof_index: int = 0
 
     def __post_init__(self) -> None:
         if self.pto.low_pressure.gamma != self.pto.high_pressure.gamma:
@@ -278,30 +288,22 @@ class HydraulicPTO:
         """:func:`hydraulic_pto_kernel`."""
         return hydraulic_pto_kernel
 
-    def bound(self, body) -> HydraulicPTO:
-        """The component with its DOF index resolved on ``body``."""
-        return HydraulicPTO(
-            pto=self.pto, dof=self.dof, name=self.name, dof_index=body.dof_index(self.dof)
-        )
-
     def parameters(self, body) -> np.ndarray:
-        """Kernel parameters, in the order of :data:`PARAMETERS`."""
-        return parameter_array(self.bound(body), PARAMETERS)
+        """Kernel parameters: the mount, then those of :data:`PARAMETERS`."""
+        return np.concatenate([self.mount_parameters(body), parameter_array(self, PARAMETERS)])
 
     def static_force(self, body) -> np.ndarray:
-        """Force at rest with both chambers at the LP pressure: p_L (A_A − A_B) on the DOF."""
+        """Force at rest with both chambers at the LP pressure: p_L (A_A − A_B) along the mount."""
         cyl = self.pto.cylinder
-        f = np.zeros(body.n_dof)
-        f[body.dof_index(self.dof)] = self.pto.low_pressure.initial_pressure * (
-            cyl.piston_area - cyl.annulus_area
+        return self.spread(
+            body, self.pto.low_pressure.initial_pressure * (cyl.piston_area - cyl.annulus_area)
         )
-        return f
 
     def initial_state(self, body, x0: np.ndarray) -> np.ndarray:
         """Chambers at the LP pressure, accumulators at their initial pressures, at rest."""
         cyl, beta = self.pto.cylinder, self.pto.oil.bulk_modulus
         va, vb = chamber_volumes(
-            float(x0[body.dof_index(self.dof)]),
+            self.relative(body, np.asarray(x0, dtype=float)),
             cyl.piston_area,
             cyl.annulus_area,
             cyl.stroke / 2.0,
