@@ -24,12 +24,14 @@ import functools
 import warnings
 from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import xarray as xr
 
 from wearlife.config import LoadedCase
 from wearlife.config.bodies import FIXED, MultiBodySection, bodies_dataset
+from wearlife.config.components import build_components
 from wearlife.config.paths import case_file_path
 from wearlife.config.record import AnalysisSection
 from wearlife.config.wec import pto_from_config, swept_sea_state
@@ -38,8 +40,9 @@ from wearlife.config.wec_linear import SeaStateSection
 from wearlife.dynamics.end_stops import EndStops
 from wearlife.errors import InputError, SimulationError
 from wearlife.hydraulics.pto import PTO
-from wearlife.hydro.dataset import dof_name, with_ogilvie_added_mass_inf
+from wearlife.hydro.dataset import dof_name, split_dof, with_ogilvie_added_mass_inf
 from wearlife.hydro.fit_quality import check_fits
+from wearlife.hydro.frequency_response import LinearPTO as FrequencyPTO
 from wearlife.hydro.frequency_response import frequency_response
 from wearlife.hydro.state_space import AUTO, RadiationStateSpaceMIMO
 from wearlife.plots import pto as plots_pto
@@ -75,9 +78,10 @@ PRESSURES = {
 class BodiesModel:
     """Simulation inputs of a ``wec_bodies`` case for one sea state, and their pieces.
 
-    ``machine`` (multibody, PTO, excitation) is what :func:`wearlife.wec.model.simulate`
-    takes; ``pto`` is the hydraulic PTO (None for a linear one); ``stops`` the end stops on
-    the PTO stroke (None without ``[end_stops]``).
+    ``machine`` (multibody, components, excitation) is what :func:`wearlife.wec.model.simulate`
+    takes; ``pto_component`` the component whose stroke and power the case reports (the
+    first with an ``absorbed_power`` output); ``pto`` its hydraulic parameters (None unless
+    it is the hydraulic PTO); ``stops`` the end stops (None without them).
     """
 
     sea: WaveComponents | None
@@ -89,6 +93,7 @@ class BodiesModel:
     machine: WecMachine
     pto: PTO | None
     stops: EndStops | None = None
+    pto_component: Any = None
 
 
 def model_from_config(
@@ -122,24 +127,9 @@ def model_from_config(
     )
     inertia = {b.name: b.moments_of_inertia for b in cfg.bodies if b.moments_of_inertia}
     dofs = [dof_name(b.name, m) for b in cfg.bodies for m in b.dofs]
-    a, b = cfg.pto.between
-    dof = dof_name(a, cfg.pto.mode)
-    other = None if b == FIXED else dof_name(b, cfg.pto.mode)
-    hydraulic = None
-    if cfg.pto.kind == "hydraulic":
-        hydraulic = pto_from_config(cfg.pto.hydraulic())
-        component = HydraulicPTO(pto=hydraulic, dof=dof, other=other)
-    else:
-        component = LinearPTO(
-            dof=dof,
-            other=other,
-            damping=float(cfg.pto.damping),
-            stiffness=cfg.pto.stiffness or 0.0,
-        )
-    stops = cfg.stops()
-    components = (component,)
-    if stops is not None:
-        components += (EndStopsComponent(stops=stops, dof=dof, other=other),)
+    components = machine_components(cfg)
+    component = pto_component(components)
+    stops = next((c.stops for c in components if isinstance(c, EndStopsComponent)), None)
     edt = cfg.solver.excitation_dt or cfg.solver.dt
     grid = np.arange(round(sea_cfg.duration / edt) + 2) * edt
     force = excitation_forces(ds, dofs, sea, grid, sea_cfg.ramp)
@@ -154,8 +144,48 @@ def model_from_config(
         dofs=dofs,
         radiation=rad,
         machine=machine,
-        pto=hydraulic,
+        pto=component.pto if isinstance(component, HydraulicPTO) else None,
         stops=stops,
+        pto_component=component,
+    )
+
+
+def machine_components(cfg: WecBodiesCase) -> tuple:
+    """The machine's components: its ``[[components]]``, or its ``[pto]`` (and ``[end_stops]``).
+
+    The ``[pto]`` form is the same machine in one table: the linear or hydraulic PTO, and the
+    end stops, mounted between the two ``pto.between`` ends in ``pto.mode``.
+    """
+    if cfg.components is not None:
+        return build_components(cfg.components, cfg.body_modes)
+    a, b = cfg.pto.between
+    dof = dof_name(a, cfg.pto.mode)
+    other = None if b == FIXED else dof_name(b, cfg.pto.mode)
+    if cfg.pto.kind == "hydraulic":
+        component = HydraulicPTO(pto=pto_from_config(cfg.pto.hydraulic()), dof=dof, other=other)
+    else:
+        component = LinearPTO(
+            dof=dof,
+            other=other,
+            damping=float(cfg.pto.damping),
+            stiffness=cfg.pto.stiffness or 0.0,
+        )
+    stops = cfg.stops()
+    if stops is None:
+        return (component,)
+    return (component, EndStopsComponent(stops=stops, dof=dof, other=other))
+
+
+def pto_component(components: tuple) -> Any:
+    """The first component with an ``absorbed_power`` output (the PTO the case reports on)."""
+    for c in components:
+        if any("absorbed_power" in o.tags for o in c.outputs):
+            return c
+    raise InputError(
+        "components",
+        [c.name for c in components],
+        "needs a PTO: a component with an absorbed power (linear_pto, hydraulic_pto, "
+        "linear_generator)",
     )
 
 
@@ -221,50 +251,52 @@ def _selection(sea_cfg: SeaStateSection, t: np.ndarray) -> tuple[np.ndarray, int
 
 
 def analyse_wear(
-    cfg: WecBodiesCase, sea_cfg: SeaStateSection, sim: WecResult
+    cfg: WecBodiesCase, sea_cfg: SeaStateSection, sim: WecResult, model: BodiesModel
 ) -> MotionWearAnalysis:
     """Sliding, contact pressure, wear and life of the seal on the PTO's relative motion.
 
-    The hydraulic PTO gives the seal normal force N(t) (``pto.normal_force``), so with
+    A PTO with a seal (the hydraulic one) gives its normal force N(t) (the output tagged
+    ``seal_normal_force``), so with
     ``wear.contact_area`` the contact pressure is p(t) = N(t)/A_con; a linear PTO needs
     ``wear.contact_pressure`` or ``wear.normal_force``.
     """
-    normal = sim.output("pto.normal_force") if cfg.pto.kind == "hydraulic" else None
+    pto = model.pto_component
+    normal = sim.tagged("seal_normal_force", pto.name)
     return analyse_motion(
         sim.time,
-        _relative(cfg, sim, "position"),
+        _relative(model, sim, "position"),
         cfg.wear,
         AnalysisSection(window=_window(sea_cfg, sim.time), fit_interval=cfg.analysis.fit_interval),
-        normal_force=normal,
-        velocity=_relative(cfg, sim, "velocity"),
+        normal_force=sim.output(normal[0]) if normal else None,
+        velocity=_relative(model, sim, "velocity"),
     )
 
 
-def _relative(cfg: WecBodiesCase, sim: WecResult, what: str) -> np.ndarray:
-    """x_a - x_b (or v_a - v_b) of the PTO's two ends [m or m/s]; b = fixed: x_a."""
-    a, b = cfg.pto.between
-    value = sim.output(f"{dof_name(a, cfg.pto.mode)}.{what}")
-    if b != FIXED:
-        value = value - sim.output(f"{dof_name(b, cfg.pto.mode)}.{what}")
+def _relative(model: BodiesModel, sim: WecResult, what: str) -> np.ndarray:
+    """x_a - x_b (or v_a - v_b) of the PTO's mount [m or m/s]; b = fixed: x_a."""
+    pto = model.pto_component
+    value = sim.output(f"{pto.dof}.{what}")
+    if pto.other is not None:
+        value = value - sim.output(f"{pto.other}.{what}")
     return value
 
 
-def _stroke_check(cfg: WecBodiesCase, xr_: np.ndarray) -> dict[str, float]:
+def _stroke_check(cfg: WecBodiesCase, model: BodiesModel, xr_: np.ndarray) -> dict[str, float]:
     """Largest stroke and the fraction of samples beyond the hydraulic cylinder's half stroke.
 
     Beyond +/- stroke/2 the cylinder's chamber is its dead volume only, so a run that gets
     there warns (without ``[end_stops]``, or with stops too soft to hold the stroke).
     """
     out = {"max_abs": float(np.max(np.abs(xr_)))}
-    if cfg.pto.kind == "hydraulic":
-        half = 0.5 * cfg.pto.cylinder.stroke
+    if model.pto is not None:
+        half = 0.5 * model.pto.cylinder.stroke
         beyond = float(np.mean(np.abs(xr_) > half))
         out |= {"half_stroke": half, "beyond_half_stroke_fraction": beyond}
         if beyond > 0.0:
             warnings.warn(
                 f"pto.cylinder.stroke: the stroke reached {out['max_abs']:.3g} m, beyond the "
                 f"half stroke {half:g} m ("
-                + ("no end stops" if cfg.end_stops is None else "through the end stops")
+                + ("no end stops" if model.stops is None else "through the end stops")
                 + "); lengthen the cylinder or add (stiffen) [end_stops]",
                 stacklevel=2,
             )
@@ -292,14 +324,15 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecBodiesCase) -> StateResu
         sim = simulate_model(cfg, model, sea_cfg.duration)
     except SimulationError as exc:
         raise state_failure(sea_state, seed, exc) from exc
-    wear = analyse_wear(cfg, sea_cfg, sim)
+    wear = analyse_wear(cfg, sea_cfg, sim, model)
     sel, i0, i1 = _selection(sea_cfg, sim.time)
     sealed = 0.0
-    if cfg.pto.kind == "hydraulic":
-        dp = sim.output("pto.pressure_a")[sel] - sim.output("pto.pressure_b")[sel]
-        sealed = mean_sealed_pressure(dp, cfg.pto.seal.pressure_regularisation)
+    dp_name = sim.tagged("sealed_pressure", model.pto_component.name)
+    if dp_name and model.pto is not None:
+        dp = sim.output(dp_name[0])[sel]
+        sealed = mean_sealed_pressure(dp, model.pto.seal.pressure_regularisation)
     result = wear.state_result(mean_sealed_pressure=sealed)
-    xr_ = _relative(cfg, sim, "position")
+    xr_ = _relative(model, sim, "position")
     stroke = xr_[sel]
     budget = sim.energy_balance(i0, i1)
     span = float(sim.time[i1] - sim.time[i0])
@@ -313,14 +346,14 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecBodiesCase) -> StateResu
         **end_stop_contacts(
             sim,
             model.stops,
-            (xr_, _relative(cfg, sim, "velocity")),
+            (xr_, _relative(model, sim, "velocity")),
         ),
     }
-    if cfg.pto.kind == "hydraulic":
-        extras["beyond_half_stroke_fraction"] = _stroke_check(cfg, stroke)[
+    if model.pto is not None:
+        extras["beyond_half_stroke_fraction"] = _stroke_check(cfg, model, stroke)[
             "beyond_half_stroke_fraction"
         ]
-        extras |= accumulator_check(sim, model.pto)
+        extras |= accumulator_check(sim, model.pto, model.pto_component.name)
     return replace(result, extras=extras)
 
 
@@ -333,32 +366,29 @@ def run(loaded: LoadedCase) -> CaseResult:
     if sea is not None:
         warn_if_repeating(sea, sea_cfg.duration)
     response = simulate_model(cfg, model, sea_cfg.duration)
-    hydraulic = cfg.pto.kind == "hydraulic"
+    pto = model.pto_component
+    hydraulic = model.pto is not None
+    mode = split_dof(pto.dof)[1]
     t = response.time
     eta = np.zeros_like(t) if sea is None else sea.elevation(t) * ramp_factor(t, sea_cfg.ramp)
     window = _window(sea_cfg, t)
     sel, i0, i1 = _selection(sea_cfg, t)
     names = [bb.name for bb in cfg.bodies]
-    heave = [dof_name(n, cfg.pto.mode) for n in names]
+    heave = [dof_name(n, mode) for n in names]
     pos = np.stack([response.output(f"{d}.position") for d in heave])
     vel = np.stack([response.output(f"{d}.velocity") for d in heave])
-    xr_ = _relative(cfg, response, "position")
-    vr = _relative(cfg, response, "velocity")
+    xr_ = _relative(model, response, "position")
+    vr = _relative(model, response, "velocity")
+    pto_force = response.output(response.tagged("pto_force", pto.name)[0])
+    power = response.output(response.tagged("absorbed_power", pto.name)[0])
+    force_name = "PTO force f on the relative motion (+f on the first body, -f on the second)"
+    extra_vars = {}
     if hydraulic:
-        pto_force = response.output("pto.oil_force") - response.output("pto.friction_force")
-        power = -pto_force * vr
-        force_name = "PTO force F = p_A A_A - p_B A_B - F_f on the relative motion (+F on "
-        force_name += "the first body, -F on the second)"
         extra_vars = {
-            **{col: ("time", response.output(f"pto.{col}")) for col in PRESSURES.values()},
-            "normal_force": ("time", response.output("pto.normal_force")),
-            "seal_friction_force": ("time", response.output("pto.friction_force")),
+            **{col: ("time", response.output(f"{pto.name}.{col}")) for col in PRESSURES.values()},
+            "normal_force": ("time", response.output(f"{pto.name}.normal_force")),
+            "seal_friction_force": ("time", response.output(f"{pto.name}.friction_force")),
         }
-    else:
-        pto_force = -response.output("pto.force")
-        power = response.output("pto.pto")
-        force_name = "PTO force F = c v_r + k x_r (-F on the first body, +F on the second)"
-        extra_vars = {}
     timeseries = annotate(
         xr.Dataset(
             {
@@ -377,9 +407,9 @@ def run(loaded: LoadedCase) -> CaseResult:
             coords={"time": t, "body": names},
         ),
         long_names={
-            "position": f"{cfg.pto.mode} of each body (m or rad)",
-            "velocity": f"{cfg.pto.mode} velocity of each body",
-            "excitation_force": f"wave excitation force on each body, {cfg.pto.mode}",
+            "position": f"{mode} of each body (m or rad)",
+            "velocity": f"{mode} velocity of each body",
+            "excitation_force": f"wave excitation force on each body, {mode}",
             "pto_force": force_name,
         },
         case_kind=KIND,
@@ -412,7 +442,11 @@ def run(loaded: LoadedCase) -> CaseResult:
                 "/".join(p): f.time_error for p, f in zip(rad.pairs, rad.fits, strict=True)
             },
         },
-        "pto": cfg.pto.model_dump(exclude_none=True),
+        **(
+            {"pto": cfg.pto.model_dump(exclude_none=True)}
+            if cfg.pto is not None
+            else {"components": [c.model_dump(exclude_none=True) for c in cfg.components]}
+        ),
         "solver": {**cfg.solver.model_dump(), "fallback_steps": response.fallback_steps},
         "motion": {
             "window_s": list(window),
@@ -427,7 +461,7 @@ def run(loaded: LoadedCase) -> CaseResult:
                 "position": moments(xr_[sel], with_cov=False),
                 "velocity": moments(vr[sel], with_cov=False),
             },
-            "stroke": _stroke_check(cfg, xr_),
+            "stroke": _stroke_check(cfg, model, xr_),
             "pto_power_mean": float(np.mean(power[steady])),
             "wave_elevation": moments(eta[sel], with_cov=False),
         },
@@ -435,19 +469,21 @@ def run(loaded: LoadedCase) -> CaseResult:
         **end_stop_summary(response, model.stops, (xr_, vr)),
     }
     if hydraulic:
-        oil = response.output("pto.oil_volume")
+        oil = response.output(f"{pto.name}.oil_volume")
         summary["oil_conservation"] = {"relative_change": float(np.max(np.abs(oil / oil[0] - 1)))}
-        summary["accumulators"] = accumulator_check(response, model.pto)
+        summary["accumulators"] = accumulator_check(response, model.pto, pto.name)
         summary["pressures"] = {
-            name: _pick(moments(response.output(f"pto.{col}")[sel]), "mean", "std", "min", "max")
+            name: _pick(
+                moments(response.output(f"{pto.name}.{col}")[sel]), "mean", "std", "min", "max"
+            )
             for name, col in PRESSURES.items()
         }
         summary["seal"] = {
             "normal_force": _pick(
-                moments(response.output("pto.normal_force")[sel]), "mean", "std", "max"
+                moments(response.output(f"{pto.name}.normal_force")[sel]), "mean", "std", "max"
             ),
             "friction_force_abs_mean": float(
-                np.mean(np.abs(response.output("pto.friction_force")[sel]))
+                np.mean(np.abs(response.output(f"{pto.name}.friction_force")[sel]))
             ),
         }
     if regular:
@@ -459,8 +495,9 @@ def run(loaded: LoadedCase) -> CaseResult:
             },
             "relative_amplitude": _amplitude(ts, xr_[steady], sea_cfg.period),
         }
-        if not hydraulic:
-            summary["frequency_domain"] = _frequency_domain(cfg, model)
+        fpto = _frequency_pto(model)
+        if fpto is not None:
+            summary["frequency_domain"] = _frequency_domain(cfg, model, fpto)
     datasets = {"timeseries": timeseries}
     figures = {
         "wave_elevation": lambda: plots_wec.wave_elevation(timeseries),
@@ -469,7 +506,7 @@ def run(loaded: LoadedCase) -> CaseResult:
     if hydraulic:
         figures["pressures"] = lambda: plots_pto.pressures(timeseries)
     if cfg.wear is not None:
-        wear = analyse_wear(cfg, sea_cfg, response)
+        wear = analyse_wear(cfg, sea_cfg, response, model)
         summary.update(wear.summary())
         datasets["wear"] = wear.timeseries
         figures.update(wear.figures())
@@ -520,11 +557,29 @@ def _amplitude(t: np.ndarray, x: np.ndarray, period: float) -> float:
     return float(abs(2.0 * np.mean(x * np.exp(-1j * omega * t))))
 
 
-def _frequency_domain(cfg: WecBodiesCase, model: BodiesModel) -> dict:
+def _frequency_pto(model: BodiesModel) -> FrequencyPTO | None:
+    """The PTO as a linear damper/spring for the frequency domain (None if it is not one).
+
+    A machine of one linear component (a linear PTO, or a linear generator: a damper of
+    K_f^2/(R_c + R_L)) and nothing else; any other component has no place in the impedance.
+    """
+    pto = model.pto_component
+    if len(model.machine.components) != 1 or not hasattr(pto, "damping"):
+        return None
+    a, mode = split_dof(pto.dof)
+    return FrequencyPTO(
+        a,
+        None if pto.other is None else split_dof(pto.other)[0],
+        damping=float(pto.damping),
+        stiffness=float(getattr(pto, "stiffness", 0.0)),
+        mode=mode,
+    )
+
+
+def _frequency_domain(cfg: WecBodiesCase, model: BodiesModel, fpto: FrequencyPTO) -> dict:
     """Steady amplitudes and mean PTO power of the regular wave from the 2x2 (NxN) impedance."""
     sea_cfg = cfg.sea_state
     amp = 0.5 * sea_cfg.height
-    fpto = cfg.pto.linear_pto()
     fr = frequency_response(
         model.dataset,
         np.array([2.0 * np.pi / sea_cfg.period]),
@@ -537,7 +592,7 @@ def _frequency_domain(cfg: WecBodiesCase, model: BodiesModel) -> dict:
     return {
         "coupling": cfg.hydrodynamics.coupling,
         "amplitude": {
-            b.name: amp * float(abs(fr.rao(dof_name(b.name, cfg.pto.mode))[0])) for b in cfg.bodies
+            b.name: amp * float(abs(fr.rao(dof_name(b.name, fpto.mode))[0])) for b in cfg.bodies
         },
         "relative_amplitude": amp * float(abs(fr.relative(fpto)[0])),
         "pto_power_mean": amp**2 * float(fr.pto_power(fpto)[0]),

@@ -62,10 +62,20 @@ def _describe(model: type[BaseModel], loc: tuple[Any, ...]) -> tuple[str, list[s
     return description, allowed
 
 
+#: tags of discriminated unions in lists (``[[components]]`` types): pydantic puts the tag
+#: after the list index in an error's location; the message leaves it out
+UNION_TAGS: set[str] = set()
+
+
 def to_input_error(exc: ValidationError, model: type[BaseModel]) -> InputError:
     """Turn the first error of a pydantic ``ValidationError`` into a one-line InputError."""
     err = exc.errors(include_url=False)[0]
-    loc = tuple(p for p in err["loc"] if not (isinstance(p, str) and p.startswith("function-")))
+    loc = tuple(
+        p
+        for k, p in enumerate(err["loc"])
+        if not (isinstance(p, str) and p.startswith("function-"))
+        and not (p in UNION_TAGS and k and isinstance(err["loc"][k - 1], int))
+    )
     path = ".".join(str(p) for p in loc) or "case"
     description, allowed_keys = _describe(model, loc)
     kind = err["type"]

@@ -209,25 +209,29 @@ class MultiBodySection(Model):
     """``[[bodies]]``, ``[pto]`` and ``[water]`` together; :func:`parse_bodies` cross-checks."""
 
     bodies: list[BodySection] = Field(description="the floating bodies", min_length=1)
-    pto: BodyPTOSection = Field(description="the PTO between two bodies")
+    pto: BodyPTOSection | None = Field(
+        None, description="the PTO between two bodies (or [[components]])"
+    )
     water: WaterSection = Field(WaterSection(), description="water properties")
 
 
 def check_bodies(section: MultiBodySection) -> MultiBodySection:
-    """Cross-check the tables: body names unique, PTO ends known and moving in its mode.
+    """Cross-check the tables: body names unique, PTO ends (if a ``[pto]``) known and moving.
 
     Raises :class:`InputError` naming the field (``bodies.<k>.name``, ``pto.between``,
     ``pto.mode``); a case schema that embeds the two tables calls this after validation.
     """
     names = [b.name for b in section.bodies]
+    for k, name in enumerate(names):
+        if name in names[:k]:
+            raise InputError(f"bodies.{k}.name", name, "is given twice; body names must differ")
+    if section.pto is None:
+        return section
     a, b = section.pto.between
     if a == b:
         raise InputError("pto.between", [a, b], "must name two different bodies")
     if a == FIXED:
         raise InputError("pto.between", [a, b], f"put '{FIXED}' second: [body, '{FIXED}']")
-    for k, name in enumerate(names):
-        if name in names[:k]:
-            raise InputError(f"bodies.{k}.name", name, "is given twice; body names must differ")
     for end in section.pto.between:
         if end != FIXED and end not in names:
             raise InputError(

@@ -1,11 +1,12 @@
 """Schema of the ``wec_bodies`` case: several floating bodies with a PTO between two.
 
 ``[[bodies]]``, ``[water]`` and ``[pto] between`` (:mod:`wearlife.config.bodies`; ``kind =
-"linear"`` or ``"hydraulic"``), the ``[sea_state]`` and ``[solver]`` tables of the
-``wec_linear`` case, an optional ``[wear]`` table for the piston seal on the PTO's relative
-motion, an optional ``[end_stops]`` table (the ``wec`` case's keys) on the PTO stroke, and the
-``[long_term]`` / ``[reliability]`` tables of the bundled WEC for ``wearlife
-sweep`` / ``wearlife reliability`` (docs/two_body.md).
+"linear"`` or ``"hydraulic"``) or, instead of ``[pto]``, the machine's ``[[components]]``
+(:mod:`wearlife.config.components`: each by type with its mount), the ``[sea_state]`` and
+``[solver]`` tables of the ``wec_linear`` case, an optional ``[wear]`` table for the piston
+seal on the PTO's relative motion, an optional ``[end_stops]`` table (the ``wec`` case's
+keys) on the PTO stroke, and the ``[long_term]`` / ``[reliability]`` tables of the bundled
+WEC for ``wearlife sweep`` / ``wearlife reliability`` (docs/two_body.md).
 """
 
 from __future__ import annotations
@@ -23,6 +24,7 @@ from wearlife.config.bodies import (
     WaterSection,
     check_bodies,
 )
+from wearlife.config.components import ComponentSection, build_components
 from wearlife.config.long_term import ReliabilitySection
 from wearlife.config.paths import case_file_path
 from wearlife.config.record import WearSection
@@ -46,7 +48,12 @@ class WecBodiesCase(Model):
     case: CaseMeta
     bodies: list[BodySection] = Field(description="the floating bodies", min_length=1)
     water: WaterSection = Field(default_factory=WaterSection)
-    pto: BodyPTOSection
+    pto: BodyPTOSection | None = Field(
+        None, description="one PTO between two bodies (or [[components]])"
+    )
+    components: list[ComponentSection] | None = Field(
+        None, description="the machine's components by type, each with its mount", min_length=1
+    )
     sea_state: SeaStateSection
     solver: SolverSection = Field(default_factory=SolverSection)
     hydrodynamics: HydrodynamicsSection = Field(default_factory=HydrodynamicsSection)
@@ -61,6 +68,12 @@ class WecBodiesCase(Model):
         if self.case.kind != KIND:
             raise ValueError(f"case.kind must be {KIND!r} for this schema")
         check_long_term(self.sea_state, self.long_term)
+        if (self.pto is None) == (self.components is None):
+            raise ValueError("give either one [pto] table or [[components]]")
+        if self.components is not None and self.end_stops is not None:
+            raise ValueError(
+                "[end_stops] goes with [pto]; with [[components]] add a type = 'end_stops' one"
+            )
         return self
 
     @property
@@ -76,6 +89,8 @@ class WecBodiesCase(Model):
         """
         check_bodies(self.multibody)
         self.stops()
+        if self.components is not None:
+            build_components(self.components, self.body_modes)
         if "coupling" in self.hydrodynamics.model_fields_set and len(self.bodies) < 2:
             raise InputError(
                 "hydrodynamics.coupling",
@@ -93,6 +108,11 @@ class WecBodiesCase(Model):
             for b in self.bodies
         ]
         return self.model_copy(update={"bodies": bodies})
+
+    @property
+    def body_modes(self) -> dict[str, list[str]]:
+        """Each body's name and modes (what a component's mount may name)."""
+        return {b.name: list(b.dofs) for b in self.bodies}
 
     def stops(self) -> EndStops | None:
         """The end stops on the PTO stroke x_a - x_b (None without ``[end_stops]``).

@@ -16,7 +16,7 @@ Each acts along its mount (:mod:`wearlife.wec.mount`: one DOF, or the relative m
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import ClassVar
 
 import numpy as np
@@ -94,8 +94,8 @@ class _MountedForce(Mounted):
 class LinearPTO(_MountedForce):
     """Linear damper/spring PTO: damping c [N s/m], stiffness k [N/m] on its mount."""
 
-    damping: float = 0.0
-    stiffness: float = 0.0
+    damping: float = field(default=0.0, metadata={"doc": "damping c [N s/m]"})
+    stiffness: float = field(default=0.0, metadata={"doc": "stiffness k [N/m]"})
     name: str = "pto"
 
     def __post_init__(self) -> None:
@@ -118,7 +118,7 @@ class LinearPTO(_MountedForce):
 class QuadraticDrag(_MountedForce):
     """Morison drag with coefficient B_q = ½ ρ C_d A_p [N s²/m²] on its mount."""
 
-    coefficient: float
+    coefficient: float = field(metadata={"doc": "B_q = rho C_d A_p / 2 [N s^2/m^2]"})
     name: str = "drag"
 
     def __post_init__(self) -> None:
@@ -134,7 +134,7 @@ class QuadraticDrag(_MountedForce):
 class MooringSpring(_MountedForce):
     """Linear mooring stiffness k [N/m] on its mount (to the sea bed by default)."""
 
-    stiffness: float
+    stiffness: float = field(metadata={"doc": "mooring stiffness k [N/m]"})
     name: str = "mooring"
 
     def __post_init__(self) -> None:

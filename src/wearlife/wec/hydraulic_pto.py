@@ -323,15 +323,16 @@ class HydraulicPTO(Mounted):
         )
 
 
-def accumulator_check(sim, pto: PTO) -> dict[str, float]:
+def accumulator_check(sim, pto: PTO, component: str = "pto") -> dict[str, float]:
     """Least oil held by each accumulator of a run ``sim`` (a ``WecResult``) [m³].
 
-    Warns when one ran empty (its gas expanded beyond the precharge volume V0).
+    ``component`` is the PTO component's name in ``sim``. Warns when one ran empty (its gas
+    expanded beyond the precharge volume V0).
     """
     out = {}
     for name, acc, state in (
-        ("high_pressure", pto.high_pressure, "pto.Vg_H"),
-        ("low_pressure", pto.low_pressure, "pto.Vg_L"),
+        ("high_pressure", pto.high_pressure, f"{component}.Vg_H"),
+        ("low_pressure", pto.low_pressure, f"{component}.Vg_L"),
     ):
         least = float(acc.gas_volume - np.max(sim.output(state)))
         out[f"{name}_min_oil_volume"] = least

@@ -18,7 +18,7 @@ load :math:`i^2 R_L` (useful) and the copper loss :math:`i^2 R_c`.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from numba import njit
@@ -62,9 +62,9 @@ class LinearGenerator(Mounted):
         R_L, the resistive load the power is delivered to [ohm].
     """
 
-    force_constant: float
-    coil_resistance: float = 0.0
-    load_resistance: float
+    force_constant: float = field(metadata={"doc": "force constant K_f [N/A]"})
+    coil_resistance: float = field(default=0.0, metadata={"doc": "coil resistance R_c [ohm]"})
+    load_resistance: float = field(metadata={"doc": "load resistance R_L [ohm]"})
     name: str = "generator"
 
     def __post_init__(self) -> None:

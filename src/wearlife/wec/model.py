@@ -88,6 +88,7 @@ class Layout:
     output_names: list[str]
     output_roles: list[str]
     output_units: list[str]
+    output_tags: list[tuple[str, ...]]
     states: dict[str, slice]
     outputs: dict[str, slice]
     params: dict[str, slice]
@@ -112,6 +113,19 @@ class WecResult:
         if name not in self.dataset:
             raise KeyError(f"no output {name!r}; outputs: {', '.join(self.dataset.data_vars)}")
         return self.dataset[name].values
+
+    def tagged(self, tag: str, component: str | None = None) -> list[str]:
+        """Names of the outputs tagged ``tag`` (:data:`wearlife.wec.component.TAGS`).
+
+        With ``component``, only that component's (``"pto"`` -> ``"pto.normal_force"``).
+        """
+        prefix = None if component is None else f"{component}."
+        return [
+            str(k)
+            for k, v in self.dataset.data_vars.items()
+            if tag in v.attrs.get("tags", "").split(",")
+            and (prefix is None or str(k).startswith(prefix))
+        ]
 
     @property
     def dof(self) -> str:
@@ -202,6 +216,7 @@ def layout(body: Body, components: Sequence[Component]) -> Layout:
     n = body.n_dof
     roles = ["signal"] * (len(DOF_OUTPUTS) * n) + [SCALAR_ROLES[o] for o in SCALAR_OUTPUTS]
     units = [UNITS[o] for o in DOF_OUTPUTS for _ in range(n)] + [UNITS[o] for o in SCALAR_OUTPUTS]
+    tags: list[tuple[str, ...]] = [()] * len(units)
     states = {"body": slice(0, len(state_names))}
     outputs = {"body": slice(0, len(output_names))}
     names = [c.name for c in components]
@@ -213,6 +228,7 @@ def layout(body: Body, components: Sequence[Component]) -> Layout:
         output_names += [f"{c.name}.{o.name}" for o in c.outputs]
         roles += [o.role for o in c.outputs]
         units += [o.units for o in c.outputs]
+        tags += [o.tags for o in c.outputs]
         states[c.name] = slice(s0, len(state_names))
         outputs[c.name] = slice(o0, len(output_names))
     return Layout(
@@ -220,6 +236,7 @@ def layout(body: Body, components: Sequence[Component]) -> Layout:
         output_names=output_names,
         output_roles=roles,
         output_units=units,
+        output_tags=tags,
         states=states,
         outputs=outputs,
         params={},
@@ -572,6 +589,8 @@ def _dataset(
     data = {}
     for i, name in enumerate(lay.output_names):
         attrs = {"units": lay.output_units[i], "role": lay.output_roles[i]}
+        if lay.output_tags[i]:
+            attrs["tags"] = ",".join(lay.output_tags[i])
         if lay.output_roles[i] in (*POWER_ROLES, "stored"):
             attrs["energy_name"] = energy_name[name]
         data[name] = ("time", out_aux[:, i].copy(), attrs)
