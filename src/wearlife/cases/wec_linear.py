@@ -2,9 +2,9 @@
 
 sea state -> harmonics (random phases) -> excitation force (shipped hemisphere table) ->
 Cummins body with state-space radiation and the :class:`~wearlife.wec.forces.LinearPTO`
-component, on the one WEC kernel and solver (:mod:`wearlife.wec.model`) -> motion
-statistics and spectra -> (with a ``[wear]`` table) sliding, wear and life via
-:func:`wearlife.wear.motion.analyse_motion`.
+component (and any ``[[components]]`` on the buoy: a mooring, ...), on the one WEC kernel and
+solver (:mod:`wearlife.wec.model`) -> motion statistics and spectra -> (with a ``[wear]``
+table) sliding, wear and life via :func:`wearlife.wear.motion.analyse_motion`.
 """
 
 from __future__ import annotations
@@ -56,6 +56,7 @@ def run(loaded: LoadedCase) -> CaseResult:
         components=(
             LinearPTO(damping=cfg.pto.damping, stiffness=cfg.pto.stiffness),
             *large_motion_components(cfg.buoy, stops, sea, grid, sea_cfg.ramp),
+            *cfg.extra_components(),
         ),
         excitation=Excitation(dt=edt, force=excitation_force(coeffs, sea, grid, sea_cfg.ramp)),
     )

@@ -24,9 +24,16 @@ import typing
 from collections.abc import Callable, Sequence
 from typing import Annotated, Any, Literal, Self, Union
 
-from pydantic import Discriminator, Field, Tag, create_model, model_validator
+from pydantic import (
+    Discriminator,
+    Field,
+    Tag,
+    ValidationError,
+    create_model,
+    model_validator,
+)
 
-from wearlife.config.base import UNION_TAGS, FiniteFloat, Model
+from wearlife.config.base import UNION_TAGS, FiniteFloat, Model, to_input_error
 from wearlife.config.wec import PtoSection, pto_from_config
 from wearlife.config.wec_linear import EndStopsSection
 from wearlife.dynamics.end_stops import EndStops
@@ -156,14 +163,33 @@ ComponentSection = Annotated[
 ]
 
 
+class ComponentsSection(Model):
+    """A list of ``[[components]]`` tables (for a case whose schema holds them as plain tables)."""
+
+    components: list[ComponentSection] = Field(description="components by type, with mounts")
+
+
+def parse_components(tables: Sequence[dict]) -> list[MountSection]:
+    """Validate plain ``[[components]]`` tables; one :class:`InputError` naming the field."""
+    try:
+        return ComponentsSection.model_validate({"components": list(tables)}).components
+    except ValidationError as exc:
+        raise to_input_error(exc, ComponentsSection) from None
+
+
 def check_mounts(
-    sections: Sequence[MountSection], bodies: dict[str, Sequence[str]]
+    sections: Sequence[MountSection],
+    bodies: dict[str, Sequence[str]],
+    alias: dict[str, str] | None = None,
 ) -> list[tuple[str, str | None]]:
     """The (dof, other) DOF names of each component's mount, checked against ``bodies``.
 
-    ``bodies`` maps each body name to its modes. Raises :class:`InputError` naming
-    ``components.<k>.on`` / ``between`` / ``mode`` / ``name``.
+    ``bodies`` maps each body name to its modes; ``alias`` maps a body name to the one its
+    DOFs are named after (the one-body cases call theirs ``buoy``, its DOF ``body__Heave``).
+    Raises :class:`InputError` naming ``components.<k>.on`` / ``between`` / ``mode`` /
+    ``name``.
     """
+    alias = alias or {}
     out = []
     names = [s.name for s in sections]
     for k, s in enumerate(sections):
@@ -191,15 +217,25 @@ def check_mounts(
                     s.mode,
                     f"body '{end}' does not move in it (its dofs: {', '.join(bodies[end])})",
                 )
-        out.append((dof_name(a, s.mode), None if b is None else dof_name(b, s.mode)))
+        out.append(
+            (
+                dof_name(alias.get(a, a), s.mode),
+                None if b is None else dof_name(alias.get(b, b), s.mode),
+            )
+        )
     return out
 
 
 def build_components(
-    sections: Sequence[MountSection], bodies: dict[str, Sequence[str]]
+    sections: Sequence[MountSection],
+    bodies: dict[str, Sequence[str]],
+    alias: dict[str, str] | None = None,
 ) -> tuple[Any, ...]:
-    """The component objects of validated ``[[components]]`` tables, mounted on ``bodies``."""
-    mounts = check_mounts(sections, bodies)
+    """The component objects of validated ``[[components]]`` tables, mounted on ``bodies``.
+
+    ``bodies`` and ``alias`` as for :func:`check_mounts`.
+    """
+    mounts = check_mounts(sections, bodies, alias)
     built = []
     for k, (s, (dof, other)) in enumerate(zip(sections, mounts, strict=True)):
         cls = type(s)._component  # type: ignore[attr-defined]

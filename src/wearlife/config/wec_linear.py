@@ -288,6 +288,10 @@ class WecLinearCase(Model):
     analysis: WecAnalysisSection = Field(default_factory=WecAnalysisSection)
     end_stops: EndStopsSection | None = None
     wear: WearSection | None = None
+    components: list[dict[str, Any]] = Field(
+        default_factory=list,
+        description="further components on the buoy ([[components]] tables, on = 'buoy')",
+    )
 
     @model_validator(mode="after")
     def _kind(self) -> Self:
@@ -318,7 +322,17 @@ class WecLinearCase(Model):
     def resolve_paths(self, folder: Path) -> Self:
         """The case with its file paths made absolute against the case's folder.
 
-        Also cross-checks ``[hydrodynamics]`` (:meth:`check_hydrodynamics`).
+        Also cross-checks ``[hydrodynamics]`` (:meth:`check_hydrodynamics`) and builds the
+        ``[[components]]`` (:meth:`extra_components`), so that bad input fails here.
         """
         self.check_hydrodynamics()
+        self.extra_components()
         return self.model_copy(update={"buoy": self.buoy.resolve_paths(folder)})
+
+    def extra_components(self) -> tuple:
+        """The ``[[components]]`` on the buoy (a mooring, ...), mounted ``on = "buoy"``."""
+        from wearlife.config.components import build_components, parse_components
+
+        return build_components(
+            parse_components(self.components), {"buoy": ["Heave"]}, alias={"buoy": "body"}
+        )
