@@ -103,3 +103,32 @@ def test_static_force_and_relative_position_follow_the_mount():
     f = one.static_force(body)[2]
     assert f != 0.0
     assert pto.static_force(body).tolist() == [-f, 0.0, f]
+
+
+def test_units_follow_the_dof_type():
+    """A pitch DOF's outputs are in rad, rad/s and N m; a heave DOF's in m, m/s and N."""
+    from wearlife.wec.body import Body
+    from wearlife.wec.model import layout
+
+    body = Body(
+        dofs=("a__Heave", "a__Pitch"),
+        mass=np.eye(2),
+        added_mass_inf=np.zeros((2, 2)),
+        stiffness=np.eye(2),
+        ar=np.zeros((0, 0)),
+        br=np.zeros((0, 2)),
+        cr=np.zeros((2, 0)),
+        dr=np.zeros((2, 2)),
+    )
+    lay = layout(body, ())
+    units = dict(zip(lay.output_names, lay.output_units, strict=True))
+    assert [units[f"a__Heave.{o}"] for o in ("position", "velocity", "net_force")] == [
+        "m",
+        "m/s",
+        "N",
+    ]
+    assert [units[f"a__Pitch.{o}"] for o in ("position", "velocity", "net_force")] == [
+        "rad",
+        "rad/s",
+        "N m",
+    ]

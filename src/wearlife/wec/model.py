@@ -26,6 +26,7 @@ from numba import njit
 
 from wearlife.errors import InputError, SimulationError, check_positive
 from wearlife.hydraulics.latching import Latching
+from wearlife.hydro.dataset import SEPARATOR
 from wearlife.wec import solver
 from wearlife.wec.body import (
     DOF_OUTPUTS,
@@ -209,13 +210,26 @@ class WecResult:
 # ---- assembly ----------------------------------------------------------------------------
 
 
+#: units of the DOF outputs of a rotation (Roll, Pitch, Yaw)
+ROTATION_UNITS = {"position": "rad", "velocity": "rad/s"}
+ROTATIONS = ("Roll", "Pitch", "Yaw")
+
+
+def _dof_units(output: str, dof: str) -> str:
+    """Units of a DOF output: m, m/s, N for a translation; rad, rad/s, N m for a rotation."""
+    if dof.rsplit(SEPARATOR, 1)[-1] in ROTATIONS:
+        return ROTATION_UNITS.get(output, "N m")
+    return UNITS[output]
+
+
 def layout(body: Body, components: Sequence[Component]) -> Layout:
     """States, outputs and parameter blocks of a machine, by name."""
     state_names = body.state_names()
     output_names = body.output_names()
     n = body.n_dof
     roles = ["signal"] * (len(DOF_OUTPUTS) * n) + [SCALAR_ROLES[o] for o in SCALAR_OUTPUTS]
-    units = [UNITS[o] for o in DOF_OUTPUTS for _ in range(n)] + [UNITS[o] for o in SCALAR_OUTPUTS]
+    units = [_dof_units(o, d) for o in DOF_OUTPUTS for d in body.dofs]
+    units += [UNITS[o] for o in SCALAR_OUTPUTS]
     tags: list[tuple[str, ...]] = [()] * len(units)
     states = {"body": slice(0, len(state_names))}
     outputs = {"body": slice(0, len(output_names))}
