@@ -561,10 +561,14 @@ def _frequency_pto(model: BodiesModel) -> FrequencyPTO | None:
     """The PTO as a linear damper/spring for the frequency domain (None if it is not one).
 
     A machine of one linear component (a linear PTO, or a linear generator: a damper of
-    K_f^2/(R_c + R_L)) and nothing else; any other component has no place in the impedance.
+    K_f^2/(R_c + R_L)) and at most end stops (the prediction is then the unstopped
+    response); any other component has no place in the impedance.
     """
     pto = model.pto_component
-    if len(model.machine.components) != 1 or not hasattr(pto, "damping"):
+    others = [
+        c for c in model.machine.components if c is not pto and not isinstance(c, EndStopsComponent)
+    ]
+    if others or not hasattr(pto, "damping"):
         return None
     a, mode = split_dof(pto.dof)
     return FrequencyPTO(
