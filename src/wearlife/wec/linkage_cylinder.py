@@ -76,8 +76,7 @@ def linkage_cylinder_kernel(t, y, p, dy, aux, n, s0, p0, a0):
     aux[a1] = s
     aux[a1 + 1] = arm * rate
     aux[a1 + 2] = arm
-    aux[a1 + 3] = force
-    aux[a1 + 4] = arm * force
+    aux[a1 + 3] = arm * force
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -137,7 +136,7 @@ class LinkageCylinder:
 
     Outputs: those of :class:`~wearlife.wec.hydraulic_pto.HydraulicPTO` on the stroke (its
     ``piston`` power is :math:`-F\\dot s = -M\\dot\\theta`), then the stroke s, its rate ṡ,
-    the modulus ds/dθ, the cylinder force F and the moment on the flap M.
+    the modulus ds/dθ and the moment on the flap M (the cylinder force F is its ``force``).
     """
 
     pto: PTO
@@ -146,10 +145,9 @@ class LinkageCylinder:
     name: str = "cylinder"
 
     extra_outputs: ClassVar[tuple[Output, ...]] = (
-        Output("stroke", "m"),
-        Output("stroke_velocity", "m/s"),
+        Output("stroke", "m", tags=("stroke",)),
+        Output("stroke_velocity", "m/s", tags=("stroke_velocity",)),
         Output("moment_arm", "m/rad"),
-        Output("force", "N"),
         Output("moment", "N m"),
     )
 
@@ -164,7 +162,7 @@ class LinkageCylinder:
 
     @property
     def outputs(self) -> tuple[Output, ...]:
-        """The cylinder's, then stroke, stroke rate, ds/dθ, force and moment."""
+        """The cylinder's, then stroke, stroke rate, ds/dθ and moment."""
         return (*CYLINDER_OUTPUTS, *self.extra_outputs)
 
     kernel = staticmethod(linkage_cylinder_kernel)

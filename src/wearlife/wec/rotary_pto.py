@@ -12,42 +12,27 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import numpy as np
-
 from wearlife.errors import check_nonnegative
-from wearlife.wec.component import Output, State
-from wearlife.wec.forces import linear_pto_kernel
+from wearlife.wec.component import Output
+from wearlife.wec.forces import LinearPTO
 
 
 @dataclass(frozen=True, kw_only=True)
-class RotaryPTO:
-    """Damping c [N m s/rad] and stiffness k [N m/rad] on the hinge DOF ``dof``."""
+class RotaryPTO(LinearPTO):
+    """Damping c [N m s/rad] and stiffness k [N m/rad] on the hinge DOF ``dof``.
 
-    damping: float = 0.0
-    stiffness: float = 0.0
-    dof: str | None = None
-    name: str = "pto"
+    The mount is :class:`~wearlife.wec.forces.LinearPTO`'s: ``other = None`` is the fixed
+    base, another rotational DOF makes it a PTO on the relative angle.
+    """
 
     def __post_init__(self) -> None:
-        check_nonnegative("pto.damping", self.damping, "N m s/rad")
-        check_nonnegative("pto.stiffness", self.stiffness, "N m/rad")
+        check_nonnegative(f"{self.name}.damping", self.damping, "N m s/rad")
+        check_nonnegative(f"{self.name}.stiffness", self.stiffness, "N m/rad")
 
-    states: tuple[State, ...] = ()
     outputs = (
-        Output("moment", "N m"),
-        Output("pto", "W", "useful"),
+        Output("moment", "N m", tags=("pto_force",)),
+        Output("relative_position", "rad", tags=("stroke",)),
+        Output("relative_velocity", "rad/s", tags=("stroke_velocity",)),
+        Output("pto", "W", "useful", tags=("absorbed_power",)),
         Output("spring", "J", "stored"),
     )
-    kernel = staticmethod(linear_pto_kernel)
-
-    def parameters(self, body) -> np.ndarray:
-        """[DOF index, c, k]."""
-        return np.array([body.dof_index(self.dof), self.damping, self.stiffness], dtype=float)
-
-    def initial_state(self, body, x0: np.ndarray) -> np.ndarray:
-        """No states."""
-        return np.zeros(0)
-
-    def static_force(self, body) -> np.ndarray:
-        """No moment at rest at θ = 0."""
-        return np.zeros(body.n_dof)
