@@ -1,24 +1,26 @@
-"""Latching as a controller of the WEC model: its engage and release events.
+"""Latching as a controller of the WEC model (:mod:`wearlife.wec.controller`).
 
 The settings and release rules are those of :class:`wearlife.hydraulics.latching.Latching`
-(see that module for the rules and their sources). This module gives the solver
-(:mod:`wearlife.wec.solver`) the two event functions it calls:
+(see that module for the rules and their sources). The event kernel :func:`latch_event`
 
-* :func:`latch_engage` — at the end of a step in which the velocity of the controlled DOF
-  changed sign inside the band |X| < ``position_limit``, the reversal instant located inside
-  the step by linear interpolation of V;
-* :func:`latch_release` — whether the latch engaged at ``t_latch`` opens at the step start
-  ``t``. Timed rules open at the step start nearest to the due time (elapsed ≥ duration −
-  h/2): with the reversal instant located inside its step, the hold is right to ±h/2
-  without bias (rather than always up to h too long).
+* while free, at the end of a step in which the velocity of the controlled DOF changed sign
+  inside the band |X| < ``position_limit``: locates the reversal instant inside the step by
+  linear interpolation of V, clamps the DOF (V := 0) and returns the kinetic energy
+  ½ (M + A∞) V² removed, the latching loss;
+* while latched, at the step start ``t``: releases the latch engaged at the reversal
+  instant when its rule holds. Timed rules open at the step start nearest to the due time
+  (elapsed ≥ duration − h/2): with the reversal instant located inside its step, the hold is
+  right to ±h/2 without bias (rather than always up to h too long).
 
-Controller parameter array (:meth:`LatchController.parameters`): velocity state index and
-clamped effective mass (the solver's slots), then the settings, the position state index and
-the output columns of the DOF's excitation and net force.
+Parameter array (:meth:`LatchController.parameters`): velocity state index, clamped
+effective mass, the settings, the position state index and the output columns of the DOF's
+excitation and net force. State array: the reversal instant of the latch and the direction
+of the motion before it.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -27,28 +29,31 @@ from numba import njit
 from wearlife.hydraulics.latching import RULE_DURATION, RULE_FORCE, RULES, Latching
 from wearlife.wec import solver
 
-(_ENABLED, _RULE, _DURATION, _MAX, _FREL, _XLIM, _X, _FEXC, _FNET) = range(2, 11)
+(_V, _MASS, _ENABLED, _RULE, _DURATION, _MAX, _FREL, _XLIM, _X, _FEXC, _FNET) = range(11)
+(_T_LATCH, _DIRECTION) = range(2)
 
 
-@njit(solver.ENGAGE_SIGNATURE, cache=True)
-def latch_engage(t, h, y, ynew, cp):
-    """Reversal instant inside the step [t, t + h], or −1 when the latch does not engage."""
-    iv = int(cp[solver.CP_STATE])
+@njit(solver.EVENT_SIGNATURE, cache=True)
+def latch_event(t, h, y, ynew, aux, clamped, cs, cp):
+    """Latch at a reversal inside [t, t + h], or release at ``t``; energy removed, or −1."""
+    if clamped:
+        elapsed = t - cs[_T_LATCH] + 0.5 * h
+        rule = int(cp[_RULE])
+        if rule == RULE_DURATION:
+            opens = elapsed >= cp[_DURATION]
+        elif rule == RULE_FORCE:
+            opens = abs(aux[int(cp[_FNET])]) > cp[_FREL] or elapsed >= cp[_MAX]
+        else:
+            opens = aux[int(cp[_FEXC])] * cs[_DIRECTION] < -cp[_FREL] or elapsed >= cp[_MAX]
+        return 0.0 if opens else -1.0
+    iv = int(cp[_V])
     if cp[_ENABLED] < 0.5 or not (y[iv] * ynew[iv] < 0.0) or abs(ynew[int(cp[_X])]) >= cp[_XLIM]:
         return -1.0
-    return t + h * y[iv] / (y[iv] - ynew[iv])
-
-
-@njit(solver.RELEASE_SIGNATURE, cache=True)
-def latch_release(t, t_latch, direction, aux, cp, h):
-    """Whether the latch opens at the step start ``t`` (outputs ``aux`` at that state)."""
-    elapsed = t - t_latch + 0.5 * h
-    rule = int(cp[_RULE])
-    if rule == RULE_DURATION:
-        return elapsed >= cp[_DURATION]
-    if rule == RULE_FORCE:
-        return abs(aux[int(cp[_FNET])]) > cp[_FREL] or elapsed >= cp[_MAX]
-    return aux[int(cp[_FEXC])] * direction < -cp[_FREL] or elapsed >= cp[_MAX]
+    cs[_T_LATCH] = t + h * y[iv] / (y[iv] - ynew[iv])
+    cs[_DIRECTION] = 1.0 if y[iv] > 0.0 else -1.0
+    removed = 0.5 * cp[_MASS] * ynew[iv] ** 2
+    ynew[iv] = 0.0
+    return removed
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -58,13 +63,18 @@ class LatchController:
     latching: Latching
     dof: str | None = None
     name: str = "latching"
+    loss: str = "latching"
 
-    def parameters(
-        self, body, *, prescribed: bool, excitation_column: int, net_force_column: int
-    ) -> np.ndarray:
-        """Controller parameter array (see the module docstring)."""
+    @property
+    def event(self):
+        """:func:`latch_event`."""
+        return latch_event
+
+    def parameters(self, body, *, outputs: Sequence[str], prescribed: bool) -> np.ndarray:
+        """Parameter array (see the module docstring)."""
         k = body.dof_index(self.dof)
         lat = self.latching
+        dof = body.dofs[k]
         return np.array(
             [
                 body.n_dof + k,
@@ -76,8 +86,12 @@ class LatchController:
                 lat.release_force,
                 lat.position_limit,
                 k,
-                excitation_column,
-                net_force_column,
+                outputs.index(f"{dof}.excitation_force"),
+                outputs.index(f"{dof}.net_force"),
             ],
             dtype=float,
         )
+
+    def initial_state(self) -> np.ndarray:
+        """Reversal instant and direction of the current latch (none yet)."""
+        return np.zeros(2)

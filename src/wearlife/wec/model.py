@@ -25,7 +25,6 @@ import xarray as xr
 from numba import njit
 
 from wearlife.errors import InputError, SimulationError, check_positive
-from wearlife.hydraulics.latching import Latching
 from wearlife.wec import solver
 from wearlife.wec.body import (
     DOF_OUTPUTS,
@@ -37,11 +36,8 @@ from wearlife.wec.body import (
     body_start,
 )
 from wearlife.wec.component import POWER_ROLES, Component
+from wearlife.wec.controller import Controller, NullController
 from wearlife.wec.kernel_cache import generated_rhs
-from wearlife.wec.latching import LatchController, latch_engage, latch_release
-
-#: name of the controller's loss (kinetic energy removed at each clamp) in the energies
-CONTROLLER_LOSS = "latching"
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -72,11 +68,14 @@ class Excitation:
 
 @dataclass(frozen=True, kw_only=True)
 class WecMachine:
-    """A WEC: body, force components, an optional controller and the wave excitation."""
+    """A WEC: body, force components, an optional controller and the wave excitation.
+
+    Without a ``controller`` (:mod:`wearlife.wec.controller`) the machine runs free.
+    """
 
     body: Body
     components: tuple[Component, ...] = ()
-    controller: LatchController | None = None
+    controller: Controller | None = None
     excitation: Excitation | None = None
 
 
@@ -140,7 +139,7 @@ class WecResult:
 
     @property
     def energies(self) -> dict[str, np.ndarray]:
-        """Cumulative energies [J] of the power outputs (and the controller's loss)."""
+        """Cumulative energies [J] of the power outputs (and the controller's declared loss)."""
         return {
             str(k)[len("energy.") :]: self.dataset[k].values
             for k in self.dataset.data_vars
@@ -172,7 +171,8 @@ class WecResult:
             for k in self.dataset.data_vars
             if "energy_name" in self.dataset[k].attrs
         }
-        roles[CONTROLLER_LOSS] = "loss"
+        if "controller_loss" in self.dataset.attrs:
+            roles[self.dataset.attrs["controller_loss"]] = "loss"
         if self.prescribed:
             stored.pop("buoy")
             inp = e["drive"]
@@ -293,16 +293,18 @@ def assembled_rhs(key: tuple) -> Callable:
 class Assembled:
     """A machine as the solver's arrays: compiled rhs, parameters, initial state, weights.
 
-    ``rhs(t, y, p, fexc, clamped, dy, aux)`` is the assembled right-hand side; ``cp`` the
-    controller's parameters; ``typ`` the typical state scales; ``positive`` and
-    ``positive_aux`` the states and outputs that must stay > 0; ``power`` the output
-    columns integrated into energies.
+    ``rhs(t, y, p, fexc, clamped, dy, aux)`` is the assembled right-hand side;
+    ``controller`` the controller (:class:`~wearlife.wec.controller.NullController` when
+    the machine has none) and ``cp`` its parameters; ``typ`` the typical state scales;
+    ``positive`` and ``positive_aux`` the states and outputs that must stay > 0; ``power``
+    the output columns integrated into energies.
     """
 
     layout: Layout
     rhs: Callable
     p: np.ndarray
     fexc: np.ndarray
+    controller: Controller
     cp: np.ndarray
     y0: np.ndarray
     typ: np.ndarray
@@ -331,7 +333,7 @@ def assemble(
         raise InputError(
             "excitation.duration", exc.duration, f"must cover the simulated duration {duration:g} s"
         )
-    controller = model.controller or LatchController(latching=Latching())
+    controller = NullController() if model.controller is None else model.controller
     k_ctrl = body.dof_index(controller.dof)
     # parameters: body block, then each component's
     pres = None if prescribed is None else (np.full(n, float(prescribed[0])), float(prescribed[1]))
@@ -344,18 +346,14 @@ def assemble(
         parts.append((c.kernel, s.start, p0, o.start))
         blocks.append(pc)
         p0 += pc.size
-    cp = controller.parameters(
-        body,
-        prescribed=prescribed is not None,
-        excitation_column=lay.output_names.index(f"{body.dofs[k_ctrl]}.excitation_force"),
-        net_force_column=lay.output_names.index(f"{body.dofs[k_ctrl]}.net_force"),
-    )
+    cp = controller.parameters(body, outputs=lay.output_names, prescribed=prescribed is not None)
     return Assembled(
         layout=lay,
         rhs=assembled_rhs((n, body.n_radiation, tuple(parts))),
         p=np.concatenate(blocks),
         fexc=fexc,
-        cp=cp,
+        controller=controller,
+        cp=np.ascontiguousarray(cp, dtype=float),
         y0=_initial_state(body, comps, initial_position, initial_velocity, prescribed),
         typ=np.concatenate([body.state_scales()] + [[s.scale for s in c.states] for c in comps]),
         positive=np.array(
@@ -433,7 +431,11 @@ def simulate(
         )
     n_steps = round(duration / dt)
     nst = y0.size
-    resume = np.full(solver.resume_size(nst, power.size + 1), -1.0)
+    loss = a.controller.loss
+    n_energy = power.size + (0 if loss is None else 1)
+    loss_column = -1 if loss is None else power.size
+    cs = np.array(a.controller.initial_state(), dtype=float)
+    resume = np.full(solver.resume_size(nst, n_energy), -1.0)
     # chunks of whole output intervals, ~2 % of the run each, when progress is reported
     chunk = (
         n_steps if progress is None else max(out_every, (n_steps // 50) // out_every * out_every)
@@ -444,17 +446,19 @@ def simulate(
         m = min(chunk, n_steps - done)
         status, t_fail, y_fail, *out, sub = solver.integrate(
             a.rhs,
-            latch_engage,
-            latch_release,
+            a.controller.event,
             y0,
             a.p,
             a.fexc,
             a.cp,
+            cs,
             a.typ,
             a.positive,
             a.positive_aux,
             power,
             lay.n_outputs,
+            n_energy,
+            loss_column,
             float(tolerance),
             float(dt),
             int(m),
@@ -487,6 +491,7 @@ def simulate(
             out_clamped,
             dof=a.dof,
             prescribed=prescribed is not None,
+            controller_loss=None if loss is None else (loss, loss_column),
         ),
         fallback_steps=int(n_sub),
     )
@@ -559,7 +564,17 @@ def _initial_state(body, comps, x0, v0, prescribed) -> np.ndarray:
 
 
 def _dataset(
-    lay: Layout, body: Body, time, out_y, out_aux, out_e, out_clamped, *, dof: str, prescribed: bool
+    lay: Layout,
+    body: Body,
+    time,
+    out_y,
+    out_aux,
+    out_e,
+    out_clamped,
+    *,
+    dof: str,
+    prescribed: bool,
+    controller_loss: tuple[str, int] | None,
 ) -> xr.Dataset:
     power_names = [lay.output_names[i] for i, r in enumerate(lay.output_roles) if r in POWER_ROLES]
     short = {name: name.rsplit(".", 1)[-1] for name in lay.output_names}
@@ -580,17 +595,21 @@ def _dataset(
         data[name] = ("time", out_y[:, i].copy(), {"role": "state"})
     for k, name in enumerate(power_names):
         data[f"energy.{energy_name[name]}"] = ("time", out_e[:, k].copy(), {"units": "J"})
-    data[f"energy.{CONTROLLER_LOSS}"] = ("time", out_e[:, -1].copy(), {"units": "J"})
+    attrs = {
+        "dof": dof,
+        "prescribed": int(prescribed),
+        "n_radiation": body.n_radiation,
+        "dofs": ",".join(body.dofs),
+    }
+    if controller_loss is not None:
+        name, col = controller_loss
+        data[f"energy.{name}"] = ("time", out_e[:, col].copy(), {"units": "J"})
+        attrs["controller_loss"] = name
     data["clamped"] = ("time", out_clamped.astype(np.int8), {"units": "1"})
     return xr.Dataset(
         data,
         coords={"time": ("time", time, {"units": "s"})},
-        attrs={
-            "dof": dof,
-            "prescribed": int(prescribed),
-            "n_radiation": body.n_radiation,
-            "dofs": ",".join(body.dofs),
-        },
+        attrs=attrs,
     )
 
 

@@ -24,12 +24,14 @@ The solver knows nothing of the machine. It takes, as numba first-class function
 this kernel is compiled once and cached for every machine):
 
 * ``rhs(t, y, p, fexc, clamped, dy, aux)`` — the assembled right-hand side
-  (:mod:`wearlife.wec.model`), writing dy/dt and the auxiliary outputs ``aux``;
-* ``engage(t, h, y, y_new, cp)`` and ``release(t, t_event, direction, aux, cp, h)`` — the
-  controller's events (:mod:`wearlife.wec.latching`): ``engage`` returns the instant inside
-  the step at which the controller clamps the velocity state ``cp[0]`` (or −1), ``release``
-  whether a clamp engaged at ``t_event`` opens at the step start ``t``. At a clamp the
-  kinetic energy ½ ``cp[1]`` V² is booked as the controller's loss.
+  (:mod:`wearlife.wec.model`), writing dy/dt and the auxiliary outputs ``aux``, with the
+  controller's DOF held (``clamped``) or free;
+* ``event(t, h, y, y_new, aux, clamped, cs, cp)`` — the controller's event kernel
+  (:mod:`wearlife.wec.controller`): while free, called at the end of each accepted step, it
+  returns −1 or holds (applying its jump to ``y_new``); while held, called at each step
+  start, it returns −1 or releases. A switch returns the energy it removes [J], booked into
+  the energy column ``loss_column`` the controller declared; a hold that would release at
+  once is not applied. ``cs`` is the controller's state, carried between calls.
 
 Plus data: the typical scale of each state, the states and outputs that must stay positive
 (oil and gas volumes, chamber volumes) and the output columns that are powers, integrated
@@ -56,24 +58,19 @@ JACOBIAN_INCREMENT = 1e-7
 #: contraction ratio above which the simplified iteration refreshes its Jacobian
 SLOW_CONTRACTION = 0.3
 #: leading scalars of the ``resume`` array (see :func:`resume_size`)
-N_RESUME = 6
-#: velocity-state index slot and clamped effective-mass slot of the controller parameters
-CP_STATE, CP_MASS = 0, 1
+N_RESUME = 4
 
 _VEC = types.float64[::1]
 _IVEC = types.int64[::1]
 _MAT = types.float64[:, ::1]
 #: ``rhs(t, y, p, fexc, clamped, dy, aux)``
 RHS_SIGNATURE = types.void(types.float64, _VEC, _VEC, _MAT, types.boolean, _VEC, _VEC)
-#: ``engage(t, h, y, y_new, cp) -> event time, or -1``
-ENGAGE_SIGNATURE = types.float64(types.float64, types.float64, _VEC, _VEC, _VEC)
-#: ``release(t, t_event, direction, aux, cp, h) -> open``
-RELEASE_SIGNATURE = types.boolean(
-    types.float64, types.float64, types.float64, _VEC, _VEC, types.float64
+#: ``event(t, h, y, y_new, aux, clamped, cs, cp) -> energy removed by a switch [J], or -1``
+EVENT_SIGNATURE = types.float64(
+    types.float64, types.float64, _VEC, _VEC, _VEC, types.boolean, _VEC, _VEC
 )
 RHS = types.FunctionType(RHS_SIGNATURE)
-ENGAGE = types.FunctionType(ENGAGE_SIGNATURE)
-RELEASE = types.FunctionType(RELEASE_SIGNATURE)
+EVENT = types.FunctionType(EVENT_SIGNATURE)
 
 
 def resume_size(n: int, n_energy: int) -> int:
@@ -267,16 +264,18 @@ def _newton(
         )
     )(
         RHS,
-        ENGAGE,
-        RELEASE,
+        EVENT,
         _VEC,
         _VEC,
         _MAT,
         _VEC,
         _VEC,
+        _VEC,
         _IVEC,
         _IVEC,
         _IVEC,
+        types.int64,
+        types.int64,
         types.int64,
         types.float64,
         types.float64,
@@ -288,17 +287,19 @@ def _newton(
 )
 def integrate(
     rhs,
-    engage,
-    release,
+    event,
     y0,
     p,
     fexc,
     cp,
+    cs,
     typ,
     positive,
     positive_aux,
     power,
     n_aux,
+    n_energy,
+    loss_column,
     tol,
     h,
     n_steps,
@@ -307,13 +308,18 @@ def integrate(
 ):
     """Integrate ``n_steps`` BDF2 steps of size ``h``; sample every ``out_every`` steps.
 
+    ``cp`` and ``cs`` are the controller's parameters and state (``cs`` is updated in place
+    by its ``event`` kernel). The energies are ``n_energy`` columns: the ``power`` outputs
+    integrated, then the energies the controller's switches remove, booked into column
+    ``loss_column`` (−1: the controller declares none).
+
     ``resume`` (float array of :func:`resume_size`) carries the integrator between calls:
-    [first step index, clamped, event time, event direction, restart flag, iteration matrix
-    valid flag, y_prev (n), y (n), energies, LU-factorised iteration matrix (n²), pivots
-    (n)]; ``resume[0] < 0`` starts fresh at t = 0 from ``y0`` (the first sample is then the
-    initial state). It is updated in place at return, so a long run can be integrated in
-    chunks (for a progress display) with identical results: the Newton iteration stops at
-    an error *estimate* below its tolerance, so its result depends (well below the
+    [first step index, clamped, restart flag, iteration matrix valid flag, y_prev (n),
+    y (n), energies, LU-factorised iteration matrix (n²), pivots (n)]; ``resume[0] < 0``
+    starts fresh at t = 0 from ``y0`` (the first sample is then the initial state). It is
+    updated in place at return, so a long run can be integrated in chunks (for a progress
+    display) with identical results (with the same ``cs`` array): the Newton iteration
+    stops at an error *estimate* below its tolerance, so its result depends (well below the
     tolerance) on the iteration matrix, which is therefore carried over too.
 
     Returns
@@ -326,8 +332,7 @@ def integrate(
     y_fail : numpy.ndarray
         Last valid state (status 1).
     out_y, out_aux, out_e : numpy.ndarray
-        Sampled states, outputs and cumulative energies [J] (the ``power`` columns, then the
-        controller's loss).
+        Sampled states, outputs and cumulative energies [J] (the ``n_energy`` columns).
     out_clamped : numpy.ndarray
         1 where the controller held the velocity state at the sample.
     out_substeps : int
@@ -335,7 +340,6 @@ def integrate(
     """
     n = y0.size
     n_power = power.size
-    n_energy = n_power + 1
     n_out = n_steps // out_every + (1 if resume[0] < 0.0 else 0)
     out_y = np.empty((n_out, n))
     out_aux = np.empty((n_out, n_aux))
@@ -362,10 +366,7 @@ def integrate(
     energy = np.zeros(n_energy)
     esub = np.zeros(n_energy)
     auxs = np.empty(n_aux)
-    iv = int(cp[CP_STATE])
     clamped = False
-    t_event = 0.0
-    direction = 0.0
     restart = True
     step0 = 0
     i_out = 0
@@ -377,16 +378,14 @@ def integrate(
     else:
         step0 = int(resume[0])
         clamped = resume[1] > 0.5
-        t_event = resume[2]
-        direction = resume[3]
-        restart = resume[4] > 0.5
+        restart = resume[2] > 0.5
         for i in range(n):
             yprev[i] = resume[N_RESUME + i]
             y[i] = resume[N_RESUME + n + i]
         for k in range(n_energy):
             energy[k] = resume[N_RESUME + 2 * n + k]
     # w/piv hold the LU of a BDF2 iteration matrix at the current clamp state
-    bdf2_lu = not fresh and resume[5] > 0.5
+    bdf2_lu = not fresh and resume[3] > 0.5
     if bdf2_lu:
         off = N_RESUME + 2 * n + n_energy
         for i in range(n):
@@ -399,11 +398,15 @@ def integrate(
         t = step * h
         if not have_aux0:
             rhs(t, y, p, fexc, clamped, f, aux0)
-        if clamped and release(t, t_event, direction, aux0, cp, h):
-            clamped = False
-            restart = True
-            bdf2_lu = False
-            rhs(t, y, p, fexc, clamped, f, aux0)
+        if clamped:
+            removed = event(t, h, y, y, aux0, clamped, cs, cp)
+            if removed >= 0.0:
+                clamped = False
+                restart = True
+                bdf2_lu = False
+                if loss_column >= 0:
+                    energy[loss_column] += removed
+                rhs(t, y, p, fexc, clamped, f, aux0)
         ok = False
         substepped = False
         if not restart:
@@ -496,8 +499,6 @@ def integrate(
                         ysub[i] = ynew[i]
                 m *= 2
             substepped = ok
-        if clamped:
-            ynew[iv] = 0.0  # (the clamped right-hand side does not depend on V)
         if ok and not substepped:
             for k in range(n_aux):
                 aux1[k] = scratch[k]  # _newton's last evaluation is at ynew
@@ -520,21 +521,20 @@ def integrate(
                 energy[k] += 0.5 * h * (aux0[c] + aux1[c])
         restart = False
         if not clamped:
-            t_hit = engage(t, h, y, ynew, cp)
-            if t_hit >= 0.0:
-                dirn = 1.0 if y[iv] > 0.0 else -1.0
-                v_hit = ynew[iv]
-                ynew[iv] = 0.0
+            for i in range(n):
+                ytry[i] = ynew[i]  # the free end state, restored if the hold is not applied
+            removed = event(t, h, y, ynew, aux1, clamped, cs, cp)
+            if removed >= 0.0:
                 rhs(t + h, ynew, p, fexc, True, fj, scratch)
-                ynew[iv] = v_hit
-                if not release(t + h, t_hit, dirn, scratch, cp, h):
+                if event(t + h, h, ynew, ynew, scratch, True, cs, cp) >= 0.0:
+                    for i in range(n):
+                        ynew[i] = ytry[i]
+                else:
                     clamped = True
                     restart = True
                     bdf2_lu = False
-                    t_event = t_hit
-                    direction = dirn
-                    energy[n_energy - 1] += 0.5 * cp[CP_MASS] * ynew[iv] ** 2
-                    ynew[iv] = 0.0
+                    if loss_column >= 0:
+                        energy[loss_column] += removed
                     rhs(t + h, ynew, p, fexc, clamped, fj, aux1)
         for i in range(n):
             yprev[i] = y[i]
@@ -550,10 +550,8 @@ def integrate(
             i_out += 1
     resume[0] = step0 + n_steps
     resume[1] = 1.0 if clamped else 0.0
-    resume[2] = t_event
-    resume[3] = direction
-    resume[4] = 1.0 if restart else 0.0
-    resume[5] = 1.0 if bdf2_lu else 0.0
+    resume[2] = 1.0 if restart else 0.0
+    resume[3] = 1.0 if bdf2_lu else 0.0
     for i in range(n):
         resume[N_RESUME + i] = yprev[i]
         resume[N_RESUME + n + i] = y[i]
