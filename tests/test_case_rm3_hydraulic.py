@@ -189,8 +189,12 @@ def test_linear_pto_with_a_hydraulic_table_is_an_error():
 def test_accumulator_below_precharge_is_an_error():
     data = _data()
     data["pto"]["high_pressure"]["initial_pressure"] = 1.0e7
-    with pytest.raises(InputError, match=r"initial_pressure .*must be >= precharge"):
-        wec_bodies.run(parse_case(data, EXAMPLE))
+    with pytest.raises(
+        InputError,
+        match=r"^pto\.high_pressure\.initial_pressure = 10000000\.0: below its precharge "
+        r"pto\.high_pressure\.precharge_pressure = ",
+    ):
+        parse_case(data, EXAMPLE)
 
 
 def test_cli_sweep_without_wear_exits_2(tmp_path, capsys):

@@ -89,7 +89,12 @@ def test_variant_examples_run_with_closed_budgets(tmp_path, name):
         ("piston_diameter = 0.072", "piston_diameter = -0.072", "pto.cylinder.piston_diameter"),
         ('rule = "duration"', 'rule = "sometimes"', "latching.rule"),
         ("drag_coefficient = 0.2", "drag_coefficient = -1.0", "buoy.drag_coefficient"),
-        ("initial_pressure = 18.0e6", "initial_pressure = 1.0e6", "accumulator.initial_pressure"),
+        (
+            "initial_pressure = 18.0e6",
+            "initial_pressure = 1.0e6",
+            "pto.high_pressure.initial_pressure = 1000000.0: below its precharge "
+            "pto.high_pressure.precharge_pressure",
+        ),
     ],
 )
 def test_wec_case_bad_input_exits_2_naming_field(tmp_path, capsys, old, new, field):

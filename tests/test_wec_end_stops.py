@@ -152,5 +152,7 @@ def test_bad_end_stops_named(tmp_path):
     data["end_stops"] = {"lower": 1.0, "upper": -1.0}
     path = tmp_path / "case.toml"
     path.write_text("")
-    with pytest.raises(InputError, match=r"end_stops.*must be < upper"):
+    with pytest.raises(
+        InputError, match=r"^end_stops\.lower = 1\.0: must be < end_stops\.upper = -1 m"
+    ):
         parse_case(data, path)

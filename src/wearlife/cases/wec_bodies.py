@@ -29,7 +29,7 @@ import numpy as np
 import xarray as xr
 
 from wearlife.config import LoadedCase
-from wearlife.config.bodies import FIXED, MultiBodySection, bodies_dataset
+from wearlife.config.bodies import FIXED, HydroBodiesSection, bodies_dataset
 from wearlife.config.paths import case_file_path
 from wearlife.config.record import AnalysisSection
 from wearlife.config.wec import pto_from_config, swept_sea_state
@@ -109,7 +109,7 @@ def model_from_config(
     stamp = tuple((str(f), f.stat().st_mtime_ns if f.is_file() else 0) for f in files)
     hydro = cfg.hydrodynamics
     ds, masses, body, rad = _hydrodynamics(
-        cfg.multibody.model_dump_json(),
+        cfg.multibody.hydro_bodies.model_dump_json(),
         str(folder),
         cfg.solver.radiation_order or AUTO,
         hydro.fit_omega_max,
@@ -170,13 +170,13 @@ def _hydrodynamics(
     added_mass_inf: str,
     stamp: tuple,
 ) -> tuple:
-    """Dataset, masses, multibody and radiation fit of the ``multibody`` tables (as JSON).
+    """Dataset, masses, multibody and radiation fit of the ``[[bodies]]`` and ``[water]`` tables.
 
-    Cached per process (keyed by the tables, the folder, the fit settings, the coupling and
-    the files' modification times): the fit is most of a short run's cost, and a sweep's
-    states share it.
+    Cached per process, keyed by those tables (as JSON), the folder, the fit settings, the
+    coupling and the files' modification times, and by nothing else: the fit is most of a
+    short run's cost, a sweep's states share it, and a change of the PTO does not refit.
     """
-    section = MultiBodySection.model_validate_json(tables)
+    section = HydroBodiesSection.model_validate_json(tables)
     ds, masses = bodies_dataset(section, Path(folder))
     if added_mass_inf == "ogilvie":
         ds = with_ogilvie_added_mass_inf(ds)

@@ -14,7 +14,7 @@ import xarray as xr
 
 from wearlife.config import LoadedCase
 from wearlife.config.record import AnalysisSection
-from wearlife.config.wec_linear import KIND, WecLinearCase
+from wearlife.config.wec_linear import KIND, PAPER_HALF_STROKE, WecLinearCase
 from wearlife.hydro.buoy import case_hydrodynamics, excitation_force, hydro_summary
 from wearlife.hydro.report import hydro_datasets
 from wearlife.plots import wec as plots_wec
@@ -50,7 +50,7 @@ def run(loaded: LoadedCase) -> CaseResult:
     edt = cfg.solver.excitation_dt or cfg.solver.dt
     grid = np.arange(round(sea_cfg.duration / edt) + 2) * edt
     # no PTO geometry here: the stroke is Yang, Hals & Moan's 6 m (Yang, Hals & Moan)
-    stops = end_stops_of(cfg.end_stops, half_stroke=3.0)
+    stops = end_stops_of(cfg.end_stops, half_stroke=PAPER_HALF_STROKE)
     machine = WecMachine(
         body=body,
         components=(

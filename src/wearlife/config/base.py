@@ -3,14 +3,19 @@
 The strict base model, typed fields with units, and one-line messages for validation errors.
 
 Every schema forbids unknown keys and is frozen. A field's ``description`` carries its unit in
-brackets; error messages quote it so the user sees what is allowed.
+brackets; error messages quote it so the user sees what is allowed. A check across fields
+raises :func:`cross_field_error` from a validator of the table that holds them, so that its
+message names the offending field and the fields it is compared with by their full TOML
+paths (``pto.high_pressure.initial_pressure``), wherever the table sits in the case.
 """
 
 from __future__ import annotations
 
+import re
 from typing import Annotated, Any
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, ValidationInfo, field_validator
+from pydantic_core import PydanticCustomError
 
 from wearlife.config.guards import strict_integer
 from wearlife.errors import InputError
@@ -41,6 +46,24 @@ class CaseMeta(Model):
     description: str = Field("", description="free-text description")
 
 
+#: pydantic error type of :func:`cross_field_error`
+CROSS_FIELD = "cross_field"
+_SIBLING = re.compile(r"@([A-Za-z_][\w.]*)")
+
+
+def cross_field_error(field: str, value: Any, allowed: str) -> PydanticCustomError:
+    """The error a validator raises when ``field`` of its table fails a check across fields.
+
+    ``field`` is the dotted path of the offending field inside the validated table
+    (``"initial_pressure"``, ``"high_pressure.initial_pressure"``); in ``allowed``,
+    ``@name`` stands for the field ``name`` of the same table, and :func:`to_input_error`
+    writes both with the table's own path in front: ``pto.high_pressure.initial_pressure =
+    1e6: must be >= pto.high_pressure.precharge_pressure = 2e6 Pa``.
+    """
+    context = {"field": field, "value": value, "allowed": allowed}
+    return PydanticCustomError(CROSS_FIELD, "{field} = {value}: {allowed}", context)
+
+
 def _describe(model: type[BaseModel], loc: tuple[Any, ...]) -> tuple[str, list[str]]:
     """Description of the field at ``loc`` and the allowed keys of its parent table."""
     current: Any = model
@@ -67,8 +90,13 @@ def to_input_error(exc: ValidationError, model: type[BaseModel]) -> InputError:
     err = exc.errors(include_url=False)[0]
     loc = tuple(p for p in err["loc"] if not (isinstance(p, str) and p.startswith("function-")))
     path = ".".join(str(p) for p in loc) or "case"
-    description, allowed_keys = _describe(model, loc)
     kind = err["type"]
+    if kind == CROSS_FIELD:
+        ctx = err["ctx"]
+        table = "".join(f"{p}." for p in loc)
+        allowed = _SIBLING.sub(lambda m: table + m.group(1), ctx["allowed"])
+        return InputError(table + ctx["field"], ctx["value"], allowed)
+    description, allowed_keys = _describe(model, loc)
     if kind == "extra_forbidden":
         return InputError(
             path, err.get("input"), f"unknown key; allowed: {', '.join(allowed_keys)}"

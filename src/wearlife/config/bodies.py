@@ -52,6 +52,7 @@ from wearlife.config.wec import (
     SealSection,
     ShaftSection,
     ValveSection,
+    check_hydraulic_tables,
 )
 from wearlife.errors import InputError
 from wearlife.hydro.dataset import SEPARATOR, bodies, dof_name, select_dofs, split_dof
@@ -174,6 +175,7 @@ class BodyPTOSection(Model):
             raise ValueError(
                 "kind = 'hydraulic' needs the tables " + ", ".join(f"[pto.{k}]" for k in missing)
             )
+        check_hydraulic_tables(self.high_pressure, self.low_pressure)
         return self
 
     def linear_pto(self) -> LinearPTO:
@@ -205,12 +207,22 @@ class WaterSection(Model):
     )
 
 
-class MultiBodySection(Model):
-    """``[[bodies]]``, ``[pto]`` and ``[water]`` together; :func:`parse_bodies` cross-checks."""
+class HydroBodiesSection(Model):
+    """``[[bodies]]`` and ``[water]``: all the hydrodynamics of the bodies depend on."""
 
     bodies: list[BodySection] = Field(description="the floating bodies", min_length=1)
-    pto: BodyPTOSection = Field(description="the PTO between two bodies")
     water: WaterSection = Field(WaterSection(), description="water properties")
+
+
+class MultiBodySection(HydroBodiesSection):
+    """``[[bodies]]``, ``[pto]`` and ``[water]`` together; :func:`parse_bodies` cross-checks."""
+
+    pto: BodyPTOSection = Field(description="the PTO between two bodies")
+
+    @property
+    def hydro_bodies(self) -> HydroBodiesSection:
+        """The ``[[bodies]]`` and ``[water]`` tables alone (no PTO)."""
+        return HydroBodiesSection(bodies=self.bodies, water=self.water)
 
 
 def check_bodies(section: MultiBodySection) -> MultiBodySection:
@@ -260,12 +272,12 @@ def parse_bodies(data: dict) -> MultiBodySection:
     return check_bodies(section)
 
 
-def bodies_dataset(section: MultiBodySection, base: Path) -> tuple[xr.Dataset, dict[str, float]]:
+def bodies_dataset(section: HydroBodiesSection, base: Path) -> tuple[xr.Dataset, dict[str, float]]:
     """The device's hydrodynamics dataset, DOFs renamed to the case's body names, and masses.
 
     Parameters
     ----------
-    section : MultiBodySection
+    section : HydroBodiesSection
         The validated tables (``water.density`` is passed to
         :func:`wearlife.hydro.load.load_hydrodynamics`).
     base : pathlib.Path

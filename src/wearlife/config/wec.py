@@ -17,7 +17,13 @@ from typing import Literal, Self
 
 from pydantic import Field, ValidationInfo, field_validator, model_validator
 
-from wearlife.config.base import CaseMeta, Model, NonNegativeFloat, PositiveFloat
+from wearlife.config.base import (
+    CaseMeta,
+    Model,
+    NonNegativeFloat,
+    PositiveFloat,
+    cross_field_error,
+)
 from wearlife.config.control import ControlSection
 from wearlife.config.long_term import LongTermSection, ReliabilitySection
 from wearlife.config.record import WearSection
@@ -26,6 +32,7 @@ from wearlife.config.wec_linear import (
     EndStopsSection,
     SeaStateSection,
     WecAnalysisSection,
+    check_output_dt,
     default,
 )
 from wearlife.hydraulics.accumulator import Accumulator
@@ -99,6 +106,17 @@ class CylinderSection(Model):
     stroke: PositiveFloat = Field(description="full stroke [m]")
     dead_volume: PositiveFloat = Field(description="oil volume of a chamber at end of stroke [m^3]")
 
+    @model_validator(mode="after")
+    def _rod_inside_piston(self) -> Self:
+        if not self.rod_diameter < self.piston_diameter:
+            raise cross_field_error(
+                "rod_diameter",
+                self.rod_diameter,
+                f"must be < @piston_diameter = {self.piston_diameter:g} m (the annulus area "
+                "must be > 0)",
+            )
+        return self
+
 
 class ValveSection(Model):
     """``[pto.valve]``: the four check valves of the rectifying bridge."""
@@ -137,6 +155,17 @@ class AccumulatorSection(Model):
     gamma: PositiveFloat = Field(
         default(Accumulator, "gamma"), description="isentropic exponent [-]"
     )
+
+    @model_validator(mode="after")
+    def _charged(self) -> Self:
+        if self.initial_pressure < self.precharge_pressure:
+            raise cross_field_error(
+                "initial_pressure",
+                self.initial_pressure,
+                f"below its precharge @precharge_pressure = {self.precharge_pressure:g} Pa "
+                "(the accumulator must hold oil at t = 0)",
+            )
+        return self
 
 
 class MotorSection(Model):
@@ -211,6 +240,29 @@ class PtoSection(Model):
     generator: GeneratorSection
     seal: SealSection
 
+    @model_validator(mode="after")
+    def _pressures(self) -> Self:
+        check_hydraulic_tables(self.high_pressure, self.low_pressure)
+        return self
+
+
+def check_hydraulic_tables(high: AccumulatorSection, low: AccumulatorSection) -> None:
+    """Cross-check the accumulators of a hydraulic ``[pto]`` (its validator's error).
+
+    The high-pressure side starts at or above the low-pressure side, and both gases have one
+    isentropic exponent (the PTO's oil-volume balance is written for one gamma).
+    """
+    if high.initial_pressure < low.initial_pressure:
+        raise cross_field_error(
+            "high_pressure.initial_pressure",
+            high.initial_pressure,
+            f"must be >= @low_pressure.initial_pressure = {low.initial_pressure:g} Pa",
+        )
+    if low.gamma != high.gamma:
+        raise cross_field_error(
+            "low_pressure.gamma", low.gamma, f"must equal @high_pressure.gamma = {high.gamma:g}"
+        )
+
 
 def pto_from_config(cfg: PtoSection) -> PTO:
     r"""The :class:`~wearlife.hydraulics.pto.PTO` of a validated ``[pto]`` table.
@@ -273,6 +325,11 @@ class WecSolverSection(Model):
         0.05, description="grid of the interpolated excitation force [s]"
     )
     radiation_order: int = Field(5, ge=2, le=10, description="state-space radiation states [-]")
+
+    @model_validator(mode="after")
+    def _output_steps(self) -> Self:
+        check_output_dt(self.dt, self.output_dt)
+        return self
 
 
 class WecLongTermSection(LongTermSection):
@@ -349,6 +406,8 @@ class WecCase(Model):
         if self.case.kind != KIND:
             raise ValueError(f"case.kind must be {KIND!r} for this schema")
         check_long_term(self.sea_state, self.long_term)
+        if self.end_stops is not None:
+            self.end_stops.check_order(0.5 * self.pto.cylinder.stroke, "pto.cylinder.stroke / 2")
         return self
 
     @field_validator("control")

@@ -13,7 +13,13 @@ from typing import Annotated, Any, Literal, Self
 
 from pydantic import Field, ValidationInfo, field_validator, model_validator
 
-from wearlife.config.base import CaseMeta, Model, NonNegativeFloat, PositiveFloat
+from wearlife.config.base import (
+    CaseMeta,
+    Model,
+    NonNegativeFloat,
+    PositiveFloat,
+    cross_field_error,
+)
 from wearlife.config.paths import case_file_path
 from wearlife.config.record import WearSection
 from wearlife.dynamics.end_stops import EndStops
@@ -22,6 +28,10 @@ from wearlife.wec.end_stops import CUSHION_LENGTH, DEFAULT_DAMPING
 from wearlife.wec.forces import LinearPTO
 
 KIND: Literal["wec_linear"] = "wec_linear"
+
+#: half stroke of Yang, Hals & Moan's cylinder (6 m), where a ``wec_linear`` case's default
+#: end stops sit (its linear PTO has no cylinder)
+PAPER_HALF_STROKE = 3.0
 
 PositiveInt = Annotated[int, Field(ge=1)]
 
@@ -200,10 +210,41 @@ class EndStopsSection(Model):
     @model_validator(mode="after")
     def _order(self) -> Self:
         if self.lower is not None and self.upper is not None and not self.lower < self.upper:
-            raise ValueError(f"lower = {self.lower:g} m must be < upper = {self.upper:g} m")
+            raise cross_field_error("lower", self.lower, f"must be < @upper = {self.upper:g} m")
         if self.law != "hunt_crossley" and self.exponent != 1.0:
-            raise ValueError(f"exponent must be 1 for law {self.law!r}")
+            raise cross_field_error("exponent", self.exponent, f"must be 1 for law {self.law!r}")
         return self
+
+    def check_order(self, half_stroke: float, stroke: str) -> None:
+        """Cross-check the stops, defaults included, on a stroke of +/- ``half_stroke`` [m].
+
+        ``stroke`` names where the half stroke comes from. Raised from the case's
+        validator: its paths (``end_stops.lower``) are from the top of the case.
+        """
+        reach = half_stroke - CUSHION_LENGTH
+        lower = -reach if self.lower is None else self.lower
+        upper = reach if self.upper is None else self.upper
+        if lower < upper:
+            return
+        default = f"the default {stroke} - {CUSHION_LENGTH:g} m cushion"
+        if self.upper is None and self.lower is not None:
+            raise cross_field_error(
+                "end_stops.lower",
+                lower,
+                f"must be < end_stops.upper = {upper:g} m ({default}); give end_stops.upper",
+            )
+        if self.lower is None and self.upper is not None:
+            raise cross_field_error(
+                "end_stops.upper",
+                upper,
+                f"must be > end_stops.lower = {lower:g} m (minus {default}); give end_stops.lower",
+            )
+        raise cross_field_error(
+            "end_stops.upper",
+            upper,
+            f"({default}) is not above end_stops.lower = {lower:g} m: the stroke is shorter "
+            "than two cushions; give end_stops.lower and end_stops.upper",
+        )
 
     def stops(self, half_stroke: float) -> EndStops:
         """The :class:`EndStops` for a stroke of +/- ``half_stroke`` [m] about the mean."""
@@ -240,6 +281,20 @@ class SolverSection(Model):
         description="state-space radiation states [-], or 'auto'; default 5 (hemisphere "
         "table), 'auto' (BEM file)",
     )
+
+    @model_validator(mode="after")
+    def _output_steps(self) -> Self:
+        check_output_dt(self.dt, self.output_dt)
+        return self
+
+
+def check_output_dt(dt: float, output_dt: float) -> None:
+    """``output_dt`` must be a whole multiple of ``dt`` (a ``[solver]`` validator's error)."""
+    steps = round(output_dt / dt)
+    if steps < 1 or abs(steps * dt - output_dt) > 1e-9 * output_dt:
+        raise cross_field_error(
+            "output_dt", output_dt, f"must be a whole multiple of @dt = {dt:g} s"
+        )
 
 
 class HydrodynamicsSection(Model):
@@ -293,6 +348,8 @@ class WecLinearCase(Model):
     def _kind(self) -> Self:
         if self.case.kind != KIND:
             raise ValueError(f"case.kind must be {KIND!r} for this schema")
+        if self.end_stops is not None:
+            self.end_stops.check_order(PAPER_HALF_STROKE, "half stroke 3 m")
         return self
 
     def check_hydrodynamics(self) -> None:
