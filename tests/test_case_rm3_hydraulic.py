@@ -164,8 +164,12 @@ def test_sweep_states_match_wearlife_run(tmp_path):
 @pytest.mark.parametrize(
     ("pto", "match"),
     [
-        ({"cylinder": None}, r"^pto = .*needs the tables \[pto\.cylinder\]"),
-        ({"damping": 1.2e6}, r"^pto = .*damping is for kind = 'linear'"),
+        (
+            {"cylinder": None},
+            r"^pto\.cylinder = '<missing>': pto\.kind = 'hydraulic' needs the tables "
+            r"\[pto\.cylinder\]",
+        ),
+        ({"damping": 1.2e6}, r"^pto\.damping = 1200000\.0: is for pto\.kind = 'linear'"),
         ({"kind": "pneumatic"}, r"^pto\.kind = .pneumatic."),
         (
             {"cylinder": {"piston_diameter": -0.2, "stroke": 8.0, "dead_volume": 0.01}},
@@ -182,7 +186,9 @@ def test_bad_input_is_one_input_error(pto, match):
 def test_linear_pto_with_a_hydraulic_table_is_an_error():
     data = tomllib.loads((EXAMPLE.parent / "rm3_linear.toml").read_text())
     data["pto"]["valve"] = {"diameter": 0.05}
-    with pytest.raises(InputError, match=r"^pto = .*\[pto\.valve\] is a table of kind"):
+    with pytest.raises(
+        InputError, match=r"^pto\.valve = \{.*: is a table of kind = 'hydraulic'; set pto\.kind"
+    ):
         parse_case(data, EXAMPLE.parent / "rm3_linear.toml")
 
 

@@ -94,6 +94,34 @@ CASES = [
         "end_stops.exponent = 1.5: must be 1 for law 'linear'",
     ),
     (
+        "wec_sphere.toml",
+        _set(sea_state__stats_window=[200.0, 2000.0]),
+        "sea_state.stats_window = (200.0, 2000.0): must satisfy 0 <= start < stop <= "
+        "sea_state.duration = 1500 s",
+    ),
+    (
+        "wec_sphere.toml",
+        _set(long_term__stats_window=[0.0, 2000.0]),
+        "long_term.stats_window = (0.0, 2000.0): must satisfy 0 <= start < stop <= the "
+        "per-state duration 1500 s",
+    ),
+    (
+        "wec_sphere.toml",
+        _set(buoy__drag_area=3.0),
+        "buoy.drag_area = 3.0: is for a body from a buoy.hydrodynamics file",
+    ),
+    (
+        "wec_sphere.toml",
+        _set(latching__rule="excitation", control={"latching_hold": "period_rule"}),
+        "control.latching_hold = 'period_rule': sets the hold of latching.rule = 'duration'",
+    ),
+    (
+        "wec_linear.toml",
+        _set(sea_state__Tp=9.0),
+        "sea_state.Tp = 9.0: is not a period of sea_state.spectrum = "
+        "'modified_pierson_moskowitz': give T2 [s]",
+    ),
+    (
         "wec_linear.toml",
         _set(end_stops={"upper": -2.8}),
         "end_stops.upper = -2.8: must be > end_stops.lower = -2.5 m",

@@ -111,7 +111,8 @@ def test_small_wave_is_linear_and_large_wave_budget_closes(tmp_path):
 def test_nonlinear_needs_the_hemisphere_table(tmp_path):
     data = copy.deepcopy(LINEAR)
     data["buoy"].update(hydrostatics="nonlinear", hydrodynamics="sphere.out")
+    data["buoy"].pop("radius")  # (a file's body has no radius: that check comes first)
     path = tmp_path / "case.toml"
     path.write_text("")
-    with pytest.raises(InputError, match="hydrostatics"):
+    with pytest.raises(InputError, match=r"^buoy\.hydrostatics = 'nonlinear': .*hemisphere"):
         parse_case(data, path)

@@ -40,7 +40,13 @@ import numpy as np
 import xarray as xr
 from pydantic import Field, ValidationError, field_validator, model_validator
 
-from wearlife.config.base import Model, NonNegativeFloat, PositiveFloat, to_input_error
+from wearlife.config.base import (
+    Model,
+    NonNegativeFloat,
+    PositiveFloat,
+    cross_field_error,
+    to_input_error,
+)
 from wearlife.config.paths import case_file_path
 from wearlife.config.wec import (
     AccumulatorSection,
@@ -157,23 +163,29 @@ class BodyPTOSection(Model):
         given = [k for k in HYDRAULIC_TABLES if getattr(self, k) is not None]
         if self.kind == "linear":
             if self.damping is None:
-                raise ValueError("damping [N s/m] is required for kind = 'linear'")
+                raise cross_field_error(
+                    "damping", "<missing>", "is required [N s/m] for @kind = 'linear'"
+                )
             if given:
-                raise ValueError(
-                    f"[pto.{given[0]}] is a table of kind = 'hydraulic'; set pto.kind = "
-                    "'hydraulic' or remove it"
+                raise cross_field_error(
+                    given[0],
+                    getattr(self, given[0]).model_dump(),
+                    "is a table of kind = 'hydraulic'; set @kind = 'hydraulic' or remove it",
                 )
             return self
         for key in ("damping", "stiffness"):
             if getattr(self, key) is not None:
-                raise ValueError(
-                    f"{key} is for kind = 'linear'; the hydraulic PTO's force comes from its "
-                    "pressures"
+                raise cross_field_error(
+                    key,
+                    getattr(self, key),
+                    "is for @kind = 'linear'; the hydraulic PTO's force comes from its pressures",
                 )
         missing = [k for k in HYDRAULIC_TABLES if k != "oil" and getattr(self, k) is None]
         if missing:
-            raise ValueError(
-                "kind = 'hydraulic' needs the tables " + ", ".join(f"[pto.{k}]" for k in missing)
+            raise cross_field_error(
+                missing[0],
+                "<missing>",
+                "@kind = 'hydraulic' needs the tables " + ", ".join(f"[pto.{k}]" for k in missing),
             )
         check_hydraulic_tables(self.high_pressure, self.low_pressure)
         return self

@@ -66,11 +66,17 @@ class WecBuoySection(BuoySection):
     @model_validator(mode="after")
     def _drag_area(self) -> Self:
         if self.hydrodynamics is None and self.drag_area is not None:
-            raise ValueError("drag_area is for a hydrodynamics file; the hemisphere's is pi r^2")
+            raise cross_field_error(
+                "drag_area",
+                self.drag_area,
+                "is for a body from a @hydrodynamics file; the hemisphere's is pi r^2",
+            )
         if self.hydrodynamics is not None and self.drag_coefficient > 0 and not self.drag_area:
-            raise ValueError(
-                "drag_coefficient > 0 with a hydrodynamics file needs drag_area [m^2] (the "
-                "hemisphere's pi r^2 does not apply)"
+            raise cross_field_error(
+                "drag_area",
+                "<missing>",
+                f"is required [m^2] with @drag_coefficient = {self.drag_coefficient:g} > 0 and "
+                "a @hydrodynamics file (the hemisphere's pi r^2 does not apply)",
             )
         return self
 
@@ -349,15 +355,26 @@ class WecLongTermSection(LongTermSection):
 
 
 def check_long_term(sea_state: SeaStateSection, lt: WecLongTermSection) -> None:
-    """Cross-check ``[long_term]`` duration and window against ``[sea_state]`` (ValueError)."""
+    """Cross-check ``[long_term]`` duration and window against ``[sea_state]``.
+
+    Raised from the case's validator: its paths are from the top of the case.
+    """
     duration = lt.duration if lt.duration is not None else sea_state.duration
     window = lt.stats_window if lt.stats_window is not None else sea_state.stats_window
     if sea_state.kind != "irregular" and (lt.duration is not None or lt.stats_window is not None):
-        raise ValueError("[long_term] sweeps need an irregular [sea_state]")
+        key = "duration" if lt.duration is not None else "stats_window"
+        raise cross_field_error(
+            f"long_term.{key}",
+            getattr(lt, key),
+            f"is for sweeps over an irregular sea; sea_state.kind = {sea_state.kind!r}",
+        )
     if window is not None and not 0.0 <= window[0] < window[1] <= duration:
-        raise ValueError(
-            "long_term.stats_window (or sea_state.stats_window) must satisfy "
-            f"0 <= start < stop <= the per-state duration {duration:g} s"
+        key = "long_term" if lt.stats_window is not None else "sea_state"
+        raise cross_field_error(
+            f"{key}.stats_window",
+            window,
+            f"must satisfy 0 <= start < stop <= the per-state duration {duration:g} s "
+            "(long_term.duration, or sea_state.duration)",
         )
 
 
@@ -417,9 +434,11 @@ class WecCase(Model):
         if control is None or sea is None or latching is None:
             return control
         if control.latching_hold != "fixed" and latching.enabled and latching.rule != "duration":
-            raise ValueError(
-                f"latching_hold = {control.latching_hold!r} sets the hold of [latching] "
-                f"rule = 'duration', not of rule = {latching.rule!r}"
+            raise cross_field_error(
+                "latching_hold",
+                control.latching_hold,
+                "sets the hold of latching.rule = 'duration', not of latching.rule = "
+                f"{latching.rule!r}",
             )
         return control
 

@@ -100,25 +100,41 @@ class SeaStateSection(Model):
         if self.stats_window is not None and not (
             0 <= self.stats_window[0] < self.stats_window[1] <= self.duration
         ):
-            raise ValueError("stats_window must satisfy 0 <= start < stop <= duration [s]")
+            raise cross_field_error(
+                "stats_window",
+                self.stats_window,
+                f"must satisfy 0 <= start < stop <= @duration = {self.duration:g} s",
+            )
         if self.kind == "regular":
-            if self.height is None or self.period is None:
-                raise ValueError("height [m] and period [s] are required for kind = 'regular'")
+            for key, unit in (("height", "m"), ("period", "s")):
+                if getattr(self, key) is None:
+                    raise cross_field_error(
+                        key, "<missing>", f"is required [{unit}] for @kind = 'regular'"
+                    )
             return self
         if self.kind == "still_water":
             return self
-        if self.height is not None or self.period is not None:
-            raise ValueError("height and period are for kind = 'regular'; give Hs and T2/Tp")
+        for key in ("height", "period"):
+            if getattr(self, key) is not None:
+                raise cross_field_error(
+                    key, getattr(self, key), "is for @kind = 'regular'; give Hs and T2/Tp"
+                )
         if self.Hs is None:
-            raise ValueError("Hs [m] is required for kind = 'irregular'")
-        if self.spectrum == "modified_pierson_moskowitz" and self.T2 is None:
-            raise ValueError("T2 [s] is required for the modified_pierson_moskowitz spectrum")
-        if self.spectrum == "jonswap" and self.Tp is None:
-            raise ValueError("Tp [s] is required for the jonswap spectrum")
-        if self.spectrum == "jonswap" and self.T2 is not None:
-            raise ValueError("give Tp [s] for the jonswap spectrum, not T2")
-        if self.spectrum == "modified_pierson_moskowitz" and self.Tp is not None:
-            raise ValueError("give T2 [s] for the modified_pierson_moskowitz spectrum, not Tp")
+            raise cross_field_error("Hs", "<missing>", f"is required [m] for @kind = {self.kind!r}")
+        for key, spectrum, other in (
+            ("T2", "modified_pierson_moskowitz", "Tp"),
+            ("Tp", "jonswap", "T2"),
+        ):
+            if self.spectrum == spectrum and getattr(self, key) is None:
+                raise cross_field_error(
+                    key, "<missing>", f"is required [s] for @spectrum = {spectrum!r}"
+                )
+            if self.spectrum == spectrum and getattr(self, other) is not None:
+                raise cross_field_error(
+                    other,
+                    getattr(self, other),
+                    f"is not a period of @spectrum = {spectrum!r}: give {key} [s]",
+                )
         return self
 
 
@@ -153,16 +169,22 @@ class BuoySection(Model):
     @model_validator(mode="after")
     def _body(self) -> Self:
         if "radius" in self.model_fields_set and self.hydrodynamics is not None:
-            raise ValueError(
-                "radius is the shipped hemisphere's; a body from a hydrodynamics file takes "
-                "its geometry from the file (remove radius)"
+            raise cross_field_error(
+                "radius",
+                self.radius,
+                "is the shipped hemisphere's; a body from a hydrodynamics file (@hydrodynamics) "
+                "takes its geometry from the file (remove radius)",
             )
         if self.body is not None and self.hydrodynamics is None:
-            raise ValueError("body names a body of a [buoy] hydrodynamics file; give the file")
+            raise cross_field_error(
+                "body", self.body, "names a body of a hydrodynamics file; give @hydrodynamics"
+            )
         if self.hydrostatics == "nonlinear" and self.hydrodynamics is not None:
-            raise ValueError(
-                "hydrostatics = 'nonlinear' is the closed-form sphere: only for the shipped "
-                "hemisphere table (no hydrodynamics file)"
+            raise cross_field_error(
+                "hydrostatics",
+                self.hydrostatics,
+                "'nonlinear' is the closed-form sphere: only for the shipped hemisphere table "
+                "(no @hydrodynamics file)",
             )
         return self
 
