@@ -39,6 +39,9 @@ def _set(**values):
     return edit
 
 
+#: an (Hs, Tp) grid of a [control.table]
+GRID = {"hs": [1.0, 3.0], "tp": [6.0, 10.0]}
+
 #: (example, edit, the message's start: path = value: what is allowed, naming the other field)
 CASES = [
     (
@@ -114,6 +117,18 @@ CASES = [
         "wec_sphere.toml",
         _set(latching__rule="excitation", control={"latching_hold": "period_rule"}),
         "control.latching_hold = 'period_rule': sets the hold of latching.rule = 'duration'",
+    ),
+    (
+        "wec_sphere.toml",
+        _set(control={"table": {**GRID, "high_pressure_initial": [[18e6, 18e6], [18e6, 1e7]]}}),
+        "control.table.high_pressure_initial = 10000000.0: at the node hs = 3 m, tp = 10 s: "
+        "below its precharge pto.high_pressure.precharge_pressure = 1.2e+07 Pa there",
+    ),
+    (
+        "wec_sphere.toml",
+        _set(control={"table": {**GRID, "low_pressure_precharge": [[1e6, 1e6], [3e6, 1e6]]}}),
+        "control.table.low_pressure_precharge = 3000000.0: at the node hs = 3 m, tp = 6 s: "
+        "above pto.low_pressure.initial_pressure = 2e+06 Pa",
     ),
     (
         "wec_linear.toml",
@@ -214,6 +229,21 @@ def test_run_exits_2_before_any_fit(example, old, new, start, tmp_path, capsys, 
     assert len(lines) == 1, lines
     assert lines[0].startswith(start), lines[0]
     assert not out.exists()
+
+
+def test_control_table_file_is_checked_when_read(tmp_path):
+    table = tmp_path / "settings.csv"
+    table.write_text("hs,tp,high_pressure_initial\n1,6,1.8e7\n1,10,1.8e7\n3,6,1.1e7\n3,10,1.8e7\n")
+    data = _data("wec_sphere.toml")
+    data["control"] = {"table": {"file": str(table)}}
+    with pytest.raises(InputError) as err:
+        parse_case(data, EXAMPLES / "wec_sphere.toml")
+    assert str(err.value).startswith(
+        "control.table.high_pressure_initial = 11000000.0: at the node hs = 3 m, tp = 6 s: "
+        "below its precharge pto.high_pressure.precharge_pressure = 1.2e+07 Pa there"
+    )
+    table.write_text(table.read_text().replace("1.1e7", "1.3e7"))
+    parse_case(data, EXAMPLES / "wec_sphere.toml")  # every node at or above the precharge
 
 
 def test_pto_change_does_not_refit(monkeypatch):

@@ -15,6 +15,7 @@ import math
 from pathlib import Path
 from typing import Literal, Self
 
+import numpy as np
 from pydantic import Field, ValidationInfo, field_validator, model_validator
 
 from wearlife.config.base import (
@@ -24,7 +25,7 @@ from wearlife.config.base import (
     PositiveFloat,
     cross_field_error,
 )
-from wearlife.config.control import ControlSection
+from wearlife.config.control import TABLE_SETTINGS, ControlSection, ControlTableSection
 from wearlife.config.long_term import LongTermSection, ReliabilitySection
 from wearlife.config.record import WearSection
 from wearlife.config.wec_linear import (
@@ -35,6 +36,7 @@ from wearlife.config.wec_linear import (
     check_output_dt,
     default,
 )
+from wearlife.errors import InputError
 from wearlife.hydraulics.accumulator import Accumulator
 from wearlife.hydraulics.chamber import Cylinder
 from wearlife.hydraulics.check_valve import CheckValve
@@ -425,6 +427,11 @@ class WecCase(Model):
         check_long_term(self.sea_state, self.long_term)
         if self.end_stops is not None:
             self.end_stops.check_order(0.5 * self.pto.cylinder.stroke, "pto.cylinder.stroke / 2")
+        table = None if self.control is None else self.control.table
+        if table is not None and table.file is None:
+            problem = table_pressure_problem(self.pto, table)
+            if problem is not None:
+                raise cross_field_error(*problem)
         return self
 
     @field_validator("control")
@@ -449,5 +456,56 @@ class WecCase(Model):
         """
         update = {"buoy": self.buoy.resolve_paths(folder)}
         if self.control is not None:
-            update["control"] = self.control.resolve_paths(folder)
+            update["control"] = control = self.control.resolve_paths(folder)
+            if self.control.table is not None and self.control.table.file is not None:
+                problem = table_pressure_problem(self.pto, control.table)
+                if problem is not None:
+                    raise InputError(*problem)
         return self.model_copy(update=update)
+
+
+#: accumulator pressures of a ``[control.table]`` that must not fall below another:
+#: (lower, higher, what the higher one is to the lower)
+_ORDERED_PRESSURES = (
+    ("high_pressure_precharge", "high_pressure_initial", "its precharge"),
+    ("low_pressure_precharge", "low_pressure_initial", "its precharge"),
+    ("low_pressure_initial", "high_pressure_initial", "the low-pressure initial pressure"),
+)
+
+
+def table_pressure_problem(
+    pto: PtoSection, table: ControlTableSection
+) -> tuple[str, object, str] | None:
+    """(field, value, what is allowed) of the first accumulator pressure out of order, or None.
+
+    Where ``table`` tabulates an accumulator pressure, each initial pressure must be at or
+    above its precharge and the high-pressure side at or above the low-pressure side at every
+    node (a setting not tabulated is the ``[pto]`` value). Checking the nodes suffices: the
+    table is interpolated bilinearly inside its grid and refuses a state outside it, and the
+    bilinear interpolant of differences >= 0 at the nodes is >= 0 everywhere.
+    """
+    shape = (len(table.hs or ()), len(table.tp or ()))
+
+    def values(setting: str) -> tuple[str, np.ndarray, bool]:
+        grid = getattr(table, setting)
+        if grid is not None:
+            return f"control.table.{setting}", np.asarray(grid, dtype=float), True
+        (_, side, key), _ = TABLE_SETTINGS[setting]
+        return f"pto.{side}.{key}", np.full(shape, getattr(getattr(pto, side), key)), False
+
+    for lower, higher, what in _ORDERED_PRESSURES:
+        lo_path, lo, lo_tab = values(lower)
+        hi_path, hi, hi_tab = values(higher)
+        bad = np.argwhere(hi < lo)
+        if not (lo_tab or hi_tab) or bad.size == 0:
+            continue
+        i, j = bad[0]
+        node = f"at the node hs = {table.hs[i]:g} m, tp = {table.tp[j]:g} s"
+        if hi_tab:
+            return (
+                hi_path,
+                float(hi[i, j]),
+                f"{node}: below {what} {lo_path} = {lo[i, j]:g} Pa there",
+            )
+        return lo_path, float(lo[i, j]), f"{node}: above {hi_path} = {hi[i, j]:g} Pa"
+    return None
