@@ -20,7 +20,7 @@ of the motion before it.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -66,7 +66,7 @@ class LatchController:
     loss: str = "latching"
 
     @property
-    def event(self):
+    def event(self) -> Callable[..., float]:
         """:func:`latch_event`."""
         return latch_event
 
