@@ -40,7 +40,13 @@ import numpy as np
 import xarray as xr
 from pydantic import Field, ValidationError, field_validator, model_validator
 
-from wearlife.config.base import Model, NonNegativeFloat, PositiveFloat, to_input_error
+from wearlife.config.base import (
+    Model,
+    NonNegativeFloat,
+    PositiveFloat,
+    cross_field_error,
+    to_input_error,
+)
 from wearlife.config.paths import case_file_path
 from wearlife.config.wec import (
     AccumulatorSection,
@@ -52,6 +58,7 @@ from wearlife.config.wec import (
     SealSection,
     ShaftSection,
     ValveSection,
+    check_hydraulic_tables,
 )
 from wearlife.errors import InputError
 from wearlife.hydro.dataset import SEPARATOR, bodies, dof_name, select_dofs, split_dof
@@ -156,24 +163,31 @@ class BodyPTOSection(Model):
         given = [k for k in HYDRAULIC_TABLES if getattr(self, k) is not None]
         if self.kind == "linear":
             if self.damping is None:
-                raise ValueError("damping [N s/m] is required for kind = 'linear'")
+                raise cross_field_error(
+                    "damping", "<missing>", "is required [N s/m] for @kind = 'linear'"
+                )
             if given:
-                raise ValueError(
-                    f"[pto.{given[0]}] is a table of kind = 'hydraulic'; set pto.kind = "
-                    "'hydraulic' or remove it"
+                raise cross_field_error(
+                    given[0],
+                    getattr(self, given[0]).model_dump(),
+                    "is a table of kind = 'hydraulic'; set @kind = 'hydraulic' or remove it",
                 )
             return self
         for key in ("damping", "stiffness"):
             if getattr(self, key) is not None:
-                raise ValueError(
-                    f"{key} is for kind = 'linear'; the hydraulic PTO's force comes from its "
-                    "pressures"
+                raise cross_field_error(
+                    key,
+                    getattr(self, key),
+                    "is for @kind = 'linear'; the hydraulic PTO's force comes from its pressures",
                 )
         missing = [k for k in HYDRAULIC_TABLES if k != "oil" and getattr(self, k) is None]
         if missing:
-            raise ValueError(
-                "kind = 'hydraulic' needs the tables " + ", ".join(f"[pto.{k}]" for k in missing)
+            raise cross_field_error(
+                missing[0],
+                "<missing>",
+                "@kind = 'hydraulic' needs the tables " + ", ".join(f"[pto.{k}]" for k in missing),
             )
+        check_hydraulic_tables(self.high_pressure, self.low_pressure)
         return self
 
     def linear_pto(self) -> LinearPTO:
@@ -205,14 +219,24 @@ class WaterSection(Model):
     )
 
 
-class MultiBodySection(Model):
-    """``[[bodies]]``, ``[pto]`` and ``[water]`` together; :func:`parse_bodies` cross-checks."""
+class HydroBodiesSection(Model):
+    """``[[bodies]]`` and ``[water]``: all the hydrodynamics of the bodies depend on."""
 
     bodies: list[BodySection] = Field(description="the floating bodies", min_length=1)
+    water: WaterSection = Field(WaterSection(), description="water properties")
+
+
+class MultiBodySection(HydroBodiesSection):
+    """``[[bodies]]``, ``[pto]`` and ``[water]`` together; :func:`parse_bodies` cross-checks."""
+
     pto: BodyPTOSection | None = Field(
         None, description="the PTO between two bodies (or [[components]])"
     )
-    water: WaterSection = Field(WaterSection(), description="water properties")
+
+    @property
+    def hydro_bodies(self) -> HydroBodiesSection:
+        """The ``[[bodies]]`` and ``[water]`` tables alone (no PTO)."""
+        return HydroBodiesSection(bodies=self.bodies, water=self.water)
 
 
 def check_bodies(section: MultiBodySection) -> MultiBodySection:
@@ -264,12 +288,12 @@ def parse_bodies(data: dict) -> MultiBodySection:
     return check_bodies(section)
 
 
-def bodies_dataset(section: MultiBodySection, base: Path) -> tuple[xr.Dataset, dict[str, float]]:
+def bodies_dataset(section: HydroBodiesSection, base: Path) -> tuple[xr.Dataset, dict[str, float]]:
     """The device's hydrodynamics dataset, DOFs renamed to the case's body names, and masses.
 
     Parameters
     ----------
-    section : MultiBodySection
+    section : HydroBodiesSection
         The validated tables (``water.density`` is passed to
         :func:`wearlife.hydro.load.load_hydrodynamics`).
     base : pathlib.Path

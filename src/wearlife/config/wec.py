@@ -15,10 +15,17 @@ import math
 from pathlib import Path
 from typing import Literal, Self
 
+import numpy as np
 from pydantic import Field, ValidationInfo, field_validator, model_validator
 
-from wearlife.config.base import CaseMeta, Model, NonNegativeFloat, PositiveFloat
-from wearlife.config.control import ControlSection
+from wearlife.config.base import (
+    CaseMeta,
+    Model,
+    NonNegativeFloat,
+    PositiveFloat,
+    cross_field_error,
+)
+from wearlife.config.control import TABLE_SETTINGS, ControlSection, ControlTableSection
 from wearlife.config.long_term import LongTermSection, ReliabilitySection
 from wearlife.config.record import WearSection
 from wearlife.config.wec_linear import (
@@ -26,8 +33,10 @@ from wearlife.config.wec_linear import (
     EndStopsSection,
     SeaStateSection,
     WecAnalysisSection,
+    check_output_dt,
     default,
 )
+from wearlife.errors import InputError
 from wearlife.hydraulics.accumulator import Accumulator
 from wearlife.hydraulics.chamber import Cylinder
 from wearlife.hydraulics.check_valve import CheckValve
@@ -59,11 +68,17 @@ class WecBuoySection(BuoySection):
     @model_validator(mode="after")
     def _drag_area(self) -> Self:
         if self.hydrodynamics is None and self.drag_area is not None:
-            raise ValueError("drag_area is for a hydrodynamics file; the hemisphere's is pi r^2")
+            raise cross_field_error(
+                "drag_area",
+                self.drag_area,
+                "is for a body from a @hydrodynamics file; the hemisphere's is pi r^2",
+            )
         if self.hydrodynamics is not None and self.drag_coefficient > 0 and not self.drag_area:
-            raise ValueError(
-                "drag_coefficient > 0 with a hydrodynamics file needs drag_area [m^2] (the "
-                "hemisphere's pi r^2 does not apply)"
+            raise cross_field_error(
+                "drag_area",
+                "<missing>",
+                f"is required [m^2] with @drag_coefficient = {self.drag_coefficient:g} > 0 and "
+                "a @hydrodynamics file (the hemisphere's pi r^2 does not apply)",
             )
         return self
 
@@ -98,6 +113,17 @@ class CylinderSection(Model):
     rod_diameter: NonNegativeFloat = Field(0.0, description="rod diameter, 0 = through rod [m]")
     stroke: PositiveFloat = Field(description="full stroke [m]")
     dead_volume: PositiveFloat = Field(description="oil volume of a chamber at end of stroke [m^3]")
+
+    @model_validator(mode="after")
+    def _rod_inside_piston(self) -> Self:
+        if not self.rod_diameter < self.piston_diameter:
+            raise cross_field_error(
+                "rod_diameter",
+                self.rod_diameter,
+                f"must be < @piston_diameter = {self.piston_diameter:g} m (the annulus area "
+                "must be > 0)",
+            )
+        return self
 
 
 class ValveSection(Model):
@@ -137,6 +163,17 @@ class AccumulatorSection(Model):
     gamma: PositiveFloat = Field(
         default(Accumulator, "gamma"), description="isentropic exponent [-]"
     )
+
+    @model_validator(mode="after")
+    def _charged(self) -> Self:
+        if self.initial_pressure < self.precharge_pressure:
+            raise cross_field_error(
+                "initial_pressure",
+                self.initial_pressure,
+                f"below its precharge @precharge_pressure = {self.precharge_pressure:g} Pa "
+                "(the accumulator must hold oil at t = 0)",
+            )
+        return self
 
 
 class MotorSection(Model):
@@ -211,6 +248,29 @@ class PtoSection(Model):
     generator: GeneratorSection
     seal: SealSection
 
+    @model_validator(mode="after")
+    def _pressures(self) -> Self:
+        check_hydraulic_tables(self.high_pressure, self.low_pressure)
+        return self
+
+
+def check_hydraulic_tables(high: AccumulatorSection, low: AccumulatorSection) -> None:
+    """Cross-check the accumulators of a hydraulic ``[pto]`` (its validator's error).
+
+    The high-pressure side starts at or above the low-pressure side, and both gases have one
+    isentropic exponent (the PTO's oil-volume balance is written for one gamma).
+    """
+    if high.initial_pressure < low.initial_pressure:
+        raise cross_field_error(
+            "high_pressure.initial_pressure",
+            high.initial_pressure,
+            f"must be >= @low_pressure.initial_pressure = {low.initial_pressure:g} Pa",
+        )
+    if low.gamma != high.gamma:
+        raise cross_field_error(
+            "low_pressure.gamma", low.gamma, f"must equal @high_pressure.gamma = {high.gamma:g}"
+        )
+
 
 def pto_from_config(cfg: PtoSection) -> PTO:
     r"""The :class:`~wearlife.hydraulics.pto.PTO` of a validated ``[pto]`` table.
@@ -274,6 +334,11 @@ class WecSolverSection(Model):
     )
     radiation_order: int = Field(5, ge=2, le=10, description="state-space radiation states [-]")
 
+    @model_validator(mode="after")
+    def _output_steps(self) -> Self:
+        check_output_dt(self.dt, self.output_dt)
+        return self
+
 
 class WecLongTermSection(LongTermSection):
     """``[long_term]`` of a ``wec`` case: the shared table plus the per-state record length.
@@ -292,15 +357,26 @@ class WecLongTermSection(LongTermSection):
 
 
 def check_long_term(sea_state: SeaStateSection, lt: WecLongTermSection) -> None:
-    """Cross-check ``[long_term]`` duration and window against ``[sea_state]`` (ValueError)."""
+    """Cross-check ``[long_term]`` duration and window against ``[sea_state]``.
+
+    Raised from the case's validator: its paths are from the top of the case.
+    """
     duration = lt.duration if lt.duration is not None else sea_state.duration
     window = lt.stats_window if lt.stats_window is not None else sea_state.stats_window
     if sea_state.kind != "irregular" and (lt.duration is not None or lt.stats_window is not None):
-        raise ValueError("[long_term] sweeps need an irregular [sea_state]")
+        key = "duration" if lt.duration is not None else "stats_window"
+        raise cross_field_error(
+            f"long_term.{key}",
+            getattr(lt, key),
+            f"is for sweeps over an irregular sea; sea_state.kind = {sea_state.kind!r}",
+        )
     if window is not None and not 0.0 <= window[0] < window[1] <= duration:
-        raise ValueError(
-            "long_term.stats_window (or sea_state.stats_window) must satisfy "
-            f"0 <= start < stop <= the per-state duration {duration:g} s"
+        key = "long_term" if lt.stats_window is not None else "sea_state"
+        raise cross_field_error(
+            f"{key}.stats_window",
+            window,
+            f"must satisfy 0 <= start < stop <= the per-state duration {duration:g} s "
+            "(long_term.duration, or sea_state.duration)",
         )
 
 
@@ -349,6 +425,13 @@ class WecCase(Model):
         if self.case.kind != KIND:
             raise ValueError(f"case.kind must be {KIND!r} for this schema")
         check_long_term(self.sea_state, self.long_term)
+        if self.end_stops is not None:
+            self.end_stops.check_order(0.5 * self.pto.cylinder.stroke, "pto.cylinder.stroke / 2")
+        table = None if self.control is None else self.control.table
+        if table is not None and table.file is None:
+            problem = table_pressure_problem(self.pto, table)
+            if problem is not None:
+                raise cross_field_error(*problem)
         return self
 
     @field_validator("control")
@@ -358,9 +441,11 @@ class WecCase(Model):
         if control is None or sea is None or latching is None:
             return control
         if control.latching_hold != "fixed" and latching.enabled and latching.rule != "duration":
-            raise ValueError(
-                f"latching_hold = {control.latching_hold!r} sets the hold of [latching] "
-                f"rule = 'duration', not of rule = {latching.rule!r}"
+            raise cross_field_error(
+                "latching_hold",
+                control.latching_hold,
+                "sets the hold of latching.rule = 'duration', not of latching.rule = "
+                f"{latching.rule!r}",
             )
         return control
 
@@ -371,5 +456,56 @@ class WecCase(Model):
         """
         update = {"buoy": self.buoy.resolve_paths(folder)}
         if self.control is not None:
-            update["control"] = self.control.resolve_paths(folder)
+            update["control"] = control = self.control.resolve_paths(folder)
+            if self.control.table is not None and self.control.table.file is not None:
+                problem = table_pressure_problem(self.pto, control.table)
+                if problem is not None:
+                    raise InputError(*problem)
         return self.model_copy(update=update)
+
+
+#: accumulator pressures of a ``[control.table]`` that must not fall below another:
+#: (lower, higher, what the higher one is to the lower)
+_ORDERED_PRESSURES = (
+    ("high_pressure_precharge", "high_pressure_initial", "its precharge"),
+    ("low_pressure_precharge", "low_pressure_initial", "its precharge"),
+    ("low_pressure_initial", "high_pressure_initial", "the low-pressure initial pressure"),
+)
+
+
+def table_pressure_problem(
+    pto: PtoSection, table: ControlTableSection
+) -> tuple[str, object, str] | None:
+    """(field, value, what is allowed) of the first accumulator pressure out of order, or None.
+
+    Where ``table`` tabulates an accumulator pressure, each initial pressure must be at or
+    above its precharge and the high-pressure side at or above the low-pressure side at every
+    node (a setting not tabulated is the ``[pto]`` value). Checking the nodes suffices: the
+    table is interpolated bilinearly inside its grid and refuses a state outside it, and the
+    bilinear interpolant of differences >= 0 at the nodes is >= 0 everywhere.
+    """
+    shape = (len(table.hs or ()), len(table.tp or ()))
+
+    def values(setting: str) -> tuple[str, np.ndarray, bool]:
+        grid = getattr(table, setting)
+        if grid is not None:
+            return f"control.table.{setting}", np.asarray(grid, dtype=float), True
+        (_, side, key), _ = TABLE_SETTINGS[setting]
+        return f"pto.{side}.{key}", np.full(shape, getattr(getattr(pto, side), key)), False
+
+    for lower, higher, what in _ORDERED_PRESSURES:
+        lo_path, lo, lo_tab = values(lower)
+        hi_path, hi, hi_tab = values(higher)
+        bad = np.argwhere(hi < lo)
+        if not (lo_tab or hi_tab) or bad.size == 0:
+            continue
+        i, j = bad[0]
+        node = f"at the node hs = {table.hs[i]:g} m, tp = {table.tp[j]:g} s"
+        if hi_tab:
+            return (
+                hi_path,
+                float(hi[i, j]),
+                f"{node}: below {what} {lo_path} = {lo[i, j]:g} Pa there",
+            )
+        return lo_path, float(lo[i, j]), f"{node}: above {hi_path} = {hi[i, j]:g} Pa"
+    return None

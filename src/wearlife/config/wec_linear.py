@@ -13,7 +13,13 @@ from typing import Annotated, Any, Literal, Self
 
 from pydantic import Field, ValidationInfo, field_validator, model_validator
 
-from wearlife.config.base import CaseMeta, Model, NonNegativeFloat, PositiveFloat
+from wearlife.config.base import (
+    CaseMeta,
+    Model,
+    NonNegativeFloat,
+    PositiveFloat,
+    cross_field_error,
+)
 from wearlife.config.paths import case_file_path
 from wearlife.config.record import WearSection
 from wearlife.dynamics.end_stops import EndStops
@@ -22,6 +28,10 @@ from wearlife.wec.end_stops import CUSHION_LENGTH, DEFAULT_DAMPING
 from wearlife.wec.forces import LinearPTO
 
 KIND: Literal["wec_linear"] = "wec_linear"
+
+#: half stroke of Yang, Hals & Moan's cylinder (6 m), where a ``wec_linear`` case's default
+#: end stops sit (its linear PTO has no cylinder)
+PAPER_HALF_STROKE = 3.0
 
 PositiveInt = Annotated[int, Field(ge=1)]
 
@@ -90,25 +100,41 @@ class SeaStateSection(Model):
         if self.stats_window is not None and not (
             0 <= self.stats_window[0] < self.stats_window[1] <= self.duration
         ):
-            raise ValueError("stats_window must satisfy 0 <= start < stop <= duration [s]")
+            raise cross_field_error(
+                "stats_window",
+                self.stats_window,
+                f"must satisfy 0 <= start < stop <= @duration = {self.duration:g} s",
+            )
         if self.kind == "regular":
-            if self.height is None or self.period is None:
-                raise ValueError("height [m] and period [s] are required for kind = 'regular'")
+            for key, unit in (("height", "m"), ("period", "s")):
+                if getattr(self, key) is None:
+                    raise cross_field_error(
+                        key, "<missing>", f"is required [{unit}] for @kind = 'regular'"
+                    )
             return self
         if self.kind == "still_water":
             return self
-        if self.height is not None or self.period is not None:
-            raise ValueError("height and period are for kind = 'regular'; give Hs and T2/Tp")
+        for key in ("height", "period"):
+            if getattr(self, key) is not None:
+                raise cross_field_error(
+                    key, getattr(self, key), "is for @kind = 'regular'; give Hs and T2/Tp"
+                )
         if self.Hs is None:
-            raise ValueError("Hs [m] is required for kind = 'irregular'")
-        if self.spectrum == "modified_pierson_moskowitz" and self.T2 is None:
-            raise ValueError("T2 [s] is required for the modified_pierson_moskowitz spectrum")
-        if self.spectrum == "jonswap" and self.Tp is None:
-            raise ValueError("Tp [s] is required for the jonswap spectrum")
-        if self.spectrum == "jonswap" and self.T2 is not None:
-            raise ValueError("give Tp [s] for the jonswap spectrum, not T2")
-        if self.spectrum == "modified_pierson_moskowitz" and self.Tp is not None:
-            raise ValueError("give T2 [s] for the modified_pierson_moskowitz spectrum, not Tp")
+            raise cross_field_error("Hs", "<missing>", f"is required [m] for @kind = {self.kind!r}")
+        for key, spectrum, other in (
+            ("T2", "modified_pierson_moskowitz", "Tp"),
+            ("Tp", "jonswap", "T2"),
+        ):
+            if self.spectrum == spectrum and getattr(self, key) is None:
+                raise cross_field_error(
+                    key, "<missing>", f"is required [s] for @spectrum = {spectrum!r}"
+                )
+            if self.spectrum == spectrum and getattr(self, other) is not None:
+                raise cross_field_error(
+                    other,
+                    getattr(self, other),
+                    f"is not a period of @spectrum = {spectrum!r}: give {key} [s]",
+                )
         return self
 
 
@@ -143,16 +169,22 @@ class BuoySection(Model):
     @model_validator(mode="after")
     def _body(self) -> Self:
         if "radius" in self.model_fields_set and self.hydrodynamics is not None:
-            raise ValueError(
-                "radius is the shipped hemisphere's; a body from a hydrodynamics file takes "
-                "its geometry from the file (remove radius)"
+            raise cross_field_error(
+                "radius",
+                self.radius,
+                "is the shipped hemisphere's; a body from a hydrodynamics file (@hydrodynamics) "
+                "takes its geometry from the file (remove radius)",
             )
         if self.body is not None and self.hydrodynamics is None:
-            raise ValueError("body names a body of a [buoy] hydrodynamics file; give the file")
+            raise cross_field_error(
+                "body", self.body, "names a body of a hydrodynamics file; give @hydrodynamics"
+            )
         if self.hydrostatics == "nonlinear" and self.hydrodynamics is not None:
-            raise ValueError(
-                "hydrostatics = 'nonlinear' is the closed-form sphere: only for the shipped "
-                "hemisphere table (no hydrodynamics file)"
+            raise cross_field_error(
+                "hydrostatics",
+                self.hydrostatics,
+                "'nonlinear' is the closed-form sphere: only for the shipped hemisphere table "
+                "(no @hydrodynamics file)",
             )
         return self
 
@@ -200,10 +232,41 @@ class EndStopsSection(Model):
     @model_validator(mode="after")
     def _order(self) -> Self:
         if self.lower is not None and self.upper is not None and not self.lower < self.upper:
-            raise ValueError(f"lower = {self.lower:g} m must be < upper = {self.upper:g} m")
+            raise cross_field_error("lower", self.lower, f"must be < @upper = {self.upper:g} m")
         if self.law != "hunt_crossley" and self.exponent != 1.0:
-            raise ValueError(f"exponent must be 1 for law {self.law!r}")
+            raise cross_field_error("exponent", self.exponent, f"must be 1 for law {self.law!r}")
         return self
+
+    def check_order(self, half_stroke: float, stroke: str) -> None:
+        """Cross-check the stops, defaults included, on a stroke of +/- ``half_stroke`` [m].
+
+        ``stroke`` names where the half stroke comes from. Raised from the case's
+        validator: its paths (``end_stops.lower``) are from the top of the case.
+        """
+        reach = half_stroke - CUSHION_LENGTH
+        lower = -reach if self.lower is None else self.lower
+        upper = reach if self.upper is None else self.upper
+        if lower < upper:
+            return
+        default = f"the default {stroke} - {CUSHION_LENGTH:g} m cushion"
+        if self.upper is None and self.lower is not None:
+            raise cross_field_error(
+                "end_stops.lower",
+                lower,
+                f"must be < end_stops.upper = {upper:g} m ({default}); give end_stops.upper",
+            )
+        if self.lower is None and self.upper is not None:
+            raise cross_field_error(
+                "end_stops.upper",
+                upper,
+                f"must be > end_stops.lower = {lower:g} m (minus {default}); give end_stops.lower",
+            )
+        raise cross_field_error(
+            "end_stops.upper",
+            upper,
+            f"({default}) is not above end_stops.lower = {lower:g} m: the stroke is shorter "
+            "than two cushions; give end_stops.lower and end_stops.upper",
+        )
 
     def stops(self, half_stroke: float) -> EndStops:
         """The :class:`EndStops` for a stroke of +/- ``half_stroke`` [m] about the mean."""
@@ -240,6 +303,20 @@ class SolverSection(Model):
         description="state-space radiation states [-], or 'auto'; default 5 (hemisphere "
         "table), 'auto' (BEM file)",
     )
+
+    @model_validator(mode="after")
+    def _output_steps(self) -> Self:
+        check_output_dt(self.dt, self.output_dt)
+        return self
+
+
+def check_output_dt(dt: float, output_dt: float) -> None:
+    """``output_dt`` must be a whole multiple of ``dt`` (a ``[solver]`` validator's error)."""
+    steps = round(output_dt / dt)
+    if steps < 1 or abs(steps * dt - output_dt) > 1e-9 * output_dt:
+        raise cross_field_error(
+            "output_dt", output_dt, f"must be a whole multiple of @dt = {dt:g} s"
+        )
 
 
 class HydrodynamicsSection(Model):
@@ -297,6 +374,8 @@ class WecLinearCase(Model):
     def _kind(self) -> Self:
         if self.case.kind != KIND:
             raise ValueError(f"case.kind must be {KIND!r} for this schema")
+        if self.end_stops is not None:
+            self.end_stops.check_order(PAPER_HALF_STROKE, "half stroke 3 m")
         return self
 
     def check_hydrodynamics(self) -> None:
