@@ -15,6 +15,7 @@ from synthetic_cycle import synthetic_fire_ring_cycle
 from wearlife.cli import main
 from wearlife.constants import SECONDS_PER_HOUR
 from wearlife.errors import InputError
+from wearlife.formatting import format_number
 from wearlife.plots.running_in import fire_ring_figures
 from wearlife.wear.fire_ring import (
     FIRE_RING,
@@ -198,8 +199,8 @@ def test_case_run_has_the_wear_outputs(coarse_case, tmp_path, capsys):
         s = summary["speeds"][f"{n}"]
         assert f"{n} rpm worn width after 500 h, new face [um]" in printed
         assert f"{n} rpm life to 0.1 mm worn width, new face [h]" in printed
-        assert f"{s['wear_after_hours']['worn_width'] * 1e6:.6g}" in printed
-        assert f"{s['life_hours']:.6g}" in printed
+        assert format_number(s["wear_after_hours"]["worn_width"] * 1e6) in printed
+        assert format_number(s["life_hours"]) in printed
     assert "Yang" not in printed and "seed" not in printed.lower()
     for n in PEAKS:  # model form: the other coefficient mode beside the calibration interval
         s = summary["speeds"][f"{n}"]
