@@ -1,6 +1,6 @@
 """Every number the README and docs/ quote, computed from fresh runs; rewrites the quotes.
 
-    python scripts/docs_numbers.py                 # all groups (about 4 min on 2 cores)
+    python scripts/docs_numbers.py                 # all groups (about 4 min on 2 cores + the study)
     python scripts/docs_numbers.py --groups runs   # only the single runs (about 30 s)
     python scripts/docs_numbers.py --check         # compare, change nothing; exit 1 on a drift
 
@@ -14,7 +14,9 @@ this script and commit the rewritten docs with ``docs/numbers.json``.
 Groups: ``runs`` (the bundled cases run once each), ``seeds`` (the published WEC case over ten
 random-phase seeds: Yang, Hals & Moan Table 1 statistics), ``long_term`` (the bundled
 long-term examples: sweeps and the probabilistic life), ``control`` (docs/control.md:
-``scripts/control_per_state.py``, about 40 s).
+``scripts/control_per_state.py``, about 40 s), ``study`` (docs/study.md: ``wearlife study``
+of the bundled study, its resume and a sweep check of its best design; about 5 CPU-minutes,
+10-16 min of wall time on a loaded two-core machine; it quotes CPU times, not wall times).
 """
 
 from __future__ import annotations
@@ -25,6 +27,7 @@ import json
 import re
 import sys
 import tempfile
+import time
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -226,11 +229,209 @@ def group_control() -> dict[str, dict[str, Any]]:
     return module.numbers()
 
 
+#: What a design that fails a constraint of the bundled study's is called in docs/study.md.
+FAILS = {"max_pressure": "over the pressure class", "life_r90_hours": "shorter life"}
+
+
+def _cli_cpu(args: list[str]) -> float:
+    """Run ``wearlife ARGS`` as a user would; its CPU time and its workers' [s] (user + system)."""
+    import resource
+    import subprocess
+
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    subprocess.run([str(Path(sys.executable).with_name("wearlife")), *args], check=True)
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+
+
+def _operating_records(folder: Path) -> int:
+    """Operating state records among a study's per-state files."""
+    files = sorted((folder / "states").glob("*.json"))
+    return sum(bool(json.loads(f.read_text())["result"]["operating"]) for f in files)
+
+
+def _design_status(d: dict, best: int, front: list[int], constraints) -> str:
+    """The last column of docs/study.md's table: front, feasible, or the constraints failed."""
+    if d["design"] == best:
+        return "**best, non-dominated**"
+    if d["design"] in front:
+        return "non-dominated"
+    failed = [
+        FAILS.get(c.metric, str(c)) for c in constraints if not c.holds(d["metrics"][c.metric])
+    ]
+    return ", ".join(failed) or "feasible"
+
+
+def _sweep_check(design, tmp: Path, workers: int) -> dict[str, float]:
+    """The best design's own case through ``wearlife sweep`` and ``wearlife reliability``."""
+    import wearlife
+    from wearlife.constants import SECONDS_PER_YEAR
+
+    swept = wearlife.sweep(design.case, tmp / "check", workers=workers)
+    states = swept.states
+    power = [
+        json.loads((swept.folder / "states" / f"state_{i:05d}.json").read_text())["result"][
+            "extras"
+        ]["generator_mean_power"]
+        if on
+        else 0.0
+        for i, on in enumerate(states["state_operating"].values)
+    ]
+    rel = wearlife.reliability(design.case, swept, tmp / "check_rel").summary["reliability"]
+    return {
+        "life_hours": swept.summary["long_term"]["life"]["hours"],
+        "life_r90_hours": rel["life_at_target_hours"],
+        "failure_probability_service": rel["maintenance"]["service"]["monte_carlo"]["probability"],
+        "annual_energy": float(np.sum(states["state_probability"].values * power))
+        * SECONDS_PER_YEAR,
+    }
+
+
+def group_study(workers: int = 2) -> dict[str, dict[str, Any]]:
+    """docs/study.md: the bundled study (``wearlife study``), a resume of it, a check of its best
+    design by ``wearlife sweep`` + ``wearlife reliability``; CPU times, not wall times."""
+    from wearlife.study.run import load_study, screen_designs
+    from wearlife.sweep.states import diagram_for_case
+
+    case = EXAMPLES / "wec_sphere_study.toml"
+    study = load_study(case)
+    out: dict[str, dict[str, Any]] = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        folder = Path(tmp) / "study"
+        args = ["study", str(case), "-o", str(folder), "--workers", str(workers), "--no-progress"]
+        cpu = _cli_cpu(args)
+        s = json.loads((folder / "summary.json").read_text())
+        resume_cpu = _cli_cpu([*args, "--resume"])
+        resumed = json.loads((folder / "summary.json").read_text())["study"]
+        operating = _operating_records(folder)
+        best_design = study.designs[s["best"]["design"]]
+        check = _sweep_check(best_design, Path(tmp), workers)
+    diagrams = [diagram_for_case(d.case.config.long_term, d.case.resolve) for d in study.designs]
+    start = time.process_time()
+    screen_designs(study, diagrams)
+    screen_cpu = time.process_time() - start
+
+    st = s["study"]
+    designs = s["designs"]
+    best, current = s["best"], s["current"]
+    metric = {d["design"]: d["metrics"] for d in designs}
+    mwh = 1.0 / 3.6e9  # J -> MWh
+    out["study.designs"] = _entry(st["designs"], "d")
+    out["study.states"] = _entry(st["states_per_design"], "d")
+    out["study.operating_states"] = _entry(operating / st["designs"], "g")
+    out["study.records"] = _entry(st["records"], "d")
+    out["study.operating_records"] = _entry(operating, "d")
+    out["study.feasible"] = _entry(st["feasible_designs"], "d")
+    front = sorted(st["non_dominated"], key=lambda i: metric[i]["annual_energy"])
+    names = [str(i) for i in front]
+    out["study.front"] = {
+        "value": float(len(front)),
+        "text": ", ".join(names[:-1]) + " and " + names[-1] if len(names) > 1 else names[0],
+    }
+    out["study.best.design"] = _entry(best["design"], "d")
+    out["study.current.design"] = _entry(current["design"], "d")
+    for d in designs:
+        m, key = d["metrics"], f"study.d{d['design']}"
+        out[f"{key}.energy_mwh"] = _entry(m["annual_energy"] * mwh, ".1f")
+        out[f"{key}.life_r90_h"] = _entry(m["life_r90_hours"], ".0f")
+        out[f"{key}.max_pressure_mpa"] = _entry(m["max_pressure"] / 1e6, ".3g")
+        status = _design_status(d, best["design"], front, study.spec.parsed_constraints())
+        out[f"{key}.status"] = {"value": float(d["design"] in front), "text": status}
+    b, c = best["metrics"], current["metrics"]
+    out["study.best.gain_pct"] = _entry(100 * best["gain_over_current"], "+.1f")
+    out["study.best.life_ratio"] = _entry(b["life_r90_hours"] / c["life_r90_hours"], ".2g")
+    out["study.best.life_h"] = _entry(b["life_hours"], ".0f")
+    out["study.best.pf_service"] = _entry(b["failure_probability_service"], ".4g")
+
+    # the levers: one step of a variable with the others held (steps over the whole grid)
+    values = {d["design"]: d["values"] for d in designs}
+
+    def steps(key: str) -> list[tuple[int, int]]:
+        grid = sorted({v[key] for v in values.values()})
+        same = {
+            i: tuple(sorted((k, x) for k, x in v.items() if k != key)) for i, v in values.items()
+        }
+        return [
+            (i, j)
+            for i in values
+            for j in values
+            if same[i] == same[j] and grid.index(values[j][key]) == grid.index(values[i][key]) + 1
+        ]
+
+    hold = steps("latching.duration")
+    energy_gain = [
+        100 * (metric[j]["annual_energy"] / metric[i]["annual_energy"] - 1) for i, j in hold
+    ]
+    life_change = [
+        100 * (metric[j]["life_r90_hours"] / metric[i]["life_r90_hours"] - 1) for i, j in hold
+    ]
+    out["study.hold.energy_pct.min"] = _entry(min(energy_gain), ".0f")
+    out["study.hold.energy_pct.max"] = _entry(max(energy_gain), ".0f")
+    out["study.hold.life_pct.min"] = _entry(min(life_change), "+.0f")
+    out["study.hold.life_pct.max"] = _entry(max(life_change), "+.0f")
+    damping = "pto.generator.damping"
+    top = max(v[damping] for v in values.values())
+    stiff = next(
+        i
+        for i, v in values.items()
+        if v[damping] == top and all(v[k] == best["values"][k] for k in v if k != damping)
+    )
+    out["study.damping.design"] = _entry(stiff, "d")
+    out["study.damping.energy_pct"] = _entry(
+        100 * (metric[stiff]["annual_energy"] / b["annual_energy"] - 1), ".0f"
+    )
+    rel = study.base.config.reliability
+    out["study.p_pre_mpa"] = _entry(rel.preload_pressure.mean / 1e6, ".2g")
+    c_mean = 0.5 * (rel.pressure_coefficient.low + rel.pressure_coefficient.high)
+    out["study.cp_max_mpa"] = _entry(c_mean * c["max_pressure"] / 1e6, ".2g")
+    longest = max(m["life_r90_hours"] for m in metric.values())
+    out["study.life_r90_max"] = _entry(longest, ".0f")
+    out["study.five_year_short"] = _entry(5 * 8760 / longest, ".2g")
+
+    err = s["screening"]["error"]
+    for name, stem in (("screening_life_hours", "life"), ("screening_absorbed_power", "power")):
+        e = err[name]
+        out[f"study.screen.{stem}.mean_pct"] = _entry(100 * e["relative_error_mean"], "+.0f")
+        out[f"study.screen.{stem}.max_pct"] = _entry(100 * e["relative_error_max_abs"], ".0f")
+        out[f"study.screen.{stem}.rank"] = _entry(e["rank_correlation"], ".2f")
+    out["study.screen.cpu_s"] = _entry(screen_cpu, ".2g")
+    out["study.screen.cpu_per_design"] = _entry(screen_cpu / len(study.designs), ".2g")
+
+    for name, key, fmt, scale in (
+        ("life_hours", "life_h", ".0f", 1.0),
+        ("life_r90_hours", "life_r90_h", ".0f", 1.0),
+        ("failure_probability_service", "pf_service", ".4g", 1.0),
+        ("annual_energy", "energy_mwh", ".1f", mwh),
+    ):
+        out[f"study.check.{key}"] = _entry(check[name] * scale, fmt)
+    same = all(
+        out[f"study.check.{key}"]["text"] == text
+        for key, text in (
+            ("life_h", out["study.best.life_h"]["text"]),
+            ("life_r90_h", out[f"study.d{best['design']}.life_r90_h"]["text"]),
+            ("pf_service", out["study.best.pf_service"]["text"]),
+            ("energy_mwh", out[f"study.d{best['design']}.energy_mwh"]["text"]),
+        )
+    )
+    out["study.check.same"] = {
+        "value": float(same),
+        "text": "to every printed digit" if same else "**not** to every printed digit",
+    }
+    out["study.cpu_s"] = _entry(cpu, ".0f")
+    out["study.cpu_per_record"] = _entry(cpu / operating, ".2f")
+    out["study.cpu_min_per_core"] = _entry(cpu / workers / 60, ".2g")
+    out["study.estimate_min"] = _entry(st["estimated_time_s"] / workers / 60, ".2g")
+    out["study.resume.computed"] = _entry(resumed["records_computed"], "d")
+    out["study.resume.cpu_s"] = _entry(resume_cpu, ".2g")
+    return out
+
+
 GROUPS: dict[str, Callable[[], dict[str, dict[str, Any]]]] = {
     "runs": group_runs,
     "seeds": group_seeds,
     "long_term": group_long_term,
     "control": group_control,
+    "study": group_study,
 }
 
 
