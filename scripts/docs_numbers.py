@@ -367,8 +367,8 @@ def group_study(workers: int = 2) -> dict[str, dict[str, Any]]:
     ]
     out["study.hold.energy_pct.min"] = _entry(min(energy_gain), ".0f")
     out["study.hold.energy_pct.max"] = _entry(max(energy_gain), ".0f")
-    out["study.hold.life_pct.min"] = _entry(min(life_change), "+.0f")
-    out["study.hold.life_pct.max"] = _entry(max(life_change), "+.0f")
+    out["study.hold.life_pct.min"] = _entry(min(life_change), "+.1f")
+    out["study.hold.life_pct.max"] = _entry(max(life_change), "+.1f")
     damping = "pto.generator.damping"
     top = max(v[damping] for v in values.values())
     stiff = next(
