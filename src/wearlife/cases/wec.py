@@ -1,10 +1,12 @@
 """The ``wec`` case: the WEC of Yang, Hals & Moan: hemisphere, hydraulic PTO, seal wear life.
 
 sea state -> random-phase harmonics -> excitation force (shipped hemisphere table) ->
-Cummins body (state-space radiation) + the hydraulic PTO, drag and latching components on
-the one WEC kernel and solver (:mod:`wearlife.wec.model`) -> motion statistics, spectra,
-energy budget and the seal normal force -> sliding, wear and life via
-:func:`wearlife.reliability.motion_life.analyse_motion`.
+Cummins body (state-space radiation) + the machine's components (:func:`machine_components`:
+the ``[pto]``, ``[buoy]`` drag and ``[end_stops]`` tables translated to a component list) and
+latching on the one WEC kernel and solver (:mod:`wearlife.wec.model`) -> motion statistics,
+spectra, energy budget and the seal normal force -> sliding, wear and life via
+:func:`wearlife.reliability.motion_life.analyse_motion`. Every output the runner reports is
+found by its tag (:data:`wearlife.wec.component.TAGS`), not by component name.
 
 :func:`simulate_sea_state` is that chain without files or plots; :func:`state_model` runs it in
 one sea state of a scatter diagram for ``wearlife sweep`` (registered in
@@ -19,6 +21,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 import xarray as xr
 
+from wearlife.cases.wec_bodies import pto_component
 from wearlife.cases.wec_settings import StateControl, state_controls
 from wearlife.config import LoadedCase
 from wearlife.config.record import AnalysisSection
@@ -64,6 +67,7 @@ __all__ = [
     "WecModel",
     "WecRun",
     "analyse_wear",
+    "machine_components",
     "mean_sealed_pressure",
     "model_from_config",
     "run",
@@ -113,6 +117,11 @@ class WecModel:
     latching: Latching
     config: WecCase
     control: StateControl | None = None
+
+    @property
+    def pto_name(self) -> str:
+        """Name of the PTO component (the one with an absorbed power) in the run's outputs."""
+        return pto_component(self.machine.components).name
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -165,15 +174,9 @@ def model_from_config(cfg: WecCase, sea_cfg: SeaStateSection | None = None) -> W
     grid = np.arange(round(sea_cfg.duration / edt) + 2) * edt
     pto = pto_from_config(cfg.pto)
     latching = Latching(**cfg.latching.model_dump())
-    drag = cfg.buoy.drag_factor(RHO_SEAWATER)
-    stops = end_stops_of(cfg.end_stops, half_stroke=0.5 * cfg.pto.cylinder.stroke)
     machine = WecMachine(
         body=body,
-        components=(
-            HydraulicPTO(pto=pto),
-            QuadraticDrag(coefficient=drag),
-            *large_motion_components(cfg.buoy, stops, sea, grid, sea_cfg.ramp),
-        ),
+        components=machine_components(cfg, pto, sea, grid, sea_cfg.ramp),
         controller=LatchController(latching=latching),
         excitation=Excitation(dt=edt, force=excitation_force(coeffs, sea, grid, sea_cfg.ramp)),
     )
@@ -187,6 +190,25 @@ def model_from_config(cfg: WecCase, sea_cfg: SeaStateSection | None = None) -> W
         latching=latching,
         config=cfg,
         control=control,
+    )
+
+
+def machine_components(
+    cfg: WecCase, pto: PTO, sea: WaveComponents | None, grid: np.ndarray, ramp: float
+) -> tuple:
+    """The machine of a ``wec`` case as a component list, in the order the kernel sums them.
+
+    The case's tables translated to components on the buoy's heave: ``[pto]`` (``pto``, the
+    hydraulic PTO as built for this sea state's ``[control]``), the ``[buoy]`` quadratic
+    drag, and the large-motion components of ``[buoy] hydrostatics`` and ``[end_stops]``
+    (:func:`wearlife.wec.large_motion.large_motion_components`; the stops at the cylinder's
+    half-stroke). ``sea``, ``grid`` [s] and ``ramp`` [s] are those of the excitation.
+    """
+    stops = end_stops_of(cfg.end_stops, half_stroke=0.5 * cfg.pto.cylinder.stroke)
+    return (
+        HydraulicPTO(pto=pto),
+        QuadraticDrag(coefficient=cfg.buoy.drag_factor(RHO_SEAWATER)),
+        *large_motion_components(cfg.buoy, stops, sea, grid, ramp),
     )
 
 
@@ -264,13 +286,15 @@ def analyse_wear(cfg: WecCase, sea_cfg: SeaStateSection, sim: WecResult) -> Moti
         sim.position,
         cfg.wear,
         AnalysisSection(window=_window(sea_cfg, sim.time), fit_interval=cfg.analysis.fit_interval),
-        normal_force=sim.output("pto.normal_force"),
+        normal_force=sim.by_tag("seal_normal_force"),
         velocity=sim.velocity,
     )
 
 
 def mean_sealed_pressure(cfg: WecCase, sea_cfg: SeaStateSection, sim: WecResult) -> float:
     r"""Mean sealed pressure :math:`P` of the seal over the statistics window [Pa].
+
+    :math:`\Delta p` is the run's ``sealed_pressure`` output (the PTO's :math:`p_A - p_B`).
 
     The normal force is :math:`N = F_{pre} + k_p\,\Delta p \tanh(\Delta p/\delta_p)`
     (Yang, Hals & Moan after eq. 10,
@@ -281,7 +305,7 @@ def mean_sealed_pressure(cfg: WecCase, sea_cfg: SeaStateSection, sim: WecResult)
     and :math:`c = k_p / A_{con}`.
     """
     sel = select_window(sim.time, _window(sea_cfg, sim.time))
-    dp = sim.output("pto.pressure_a")[sel] - sim.output("pto.pressure_b")[sel]
+    dp = sim.by_tag("sealed_pressure")[sel]
     return mean_sealed_pressure_of(dp, cfg.pto.seal.pressure_regularisation)
 
 
@@ -347,7 +371,7 @@ def _residual_extras(sim: WecResult, sea_cfg: SeaStateSection) -> dict[str, floa
     window = _window(sea_cfg, t)
     sel = (t >= window[0]) & (t <= window[1])
     i0, i1 = int(np.argmax(sel)), int(len(sel) - 1 - np.argmax(sel[::-1]))
-    oil = sim.output("pto.oil_volume")
+    oil = sim.by_tag("oil_volume")
     return {
         "energy_residual": float(sim.energy_balance(i0, i1)["relative_residual"]),
         "oil_relative_change": float(np.max(np.abs(oil / oil[0] - 1.0))),
@@ -395,8 +419,11 @@ def run(loaded: LoadedCase) -> CaseResult:
     wear = analyse_wear(cfg, sea_cfg, sim)
     budget = sim.energy_balance(i0, i1)
     span = float(t[i1] - t[i0])
-    oil = sim.output("pto.oil_volume")
-    normal_force = sim.output("pto.normal_force")
+    name = model.pto_name
+    oil = sim.by_tag("oil_volume", name)
+    normal_force = sim.by_tag("seal_normal_force", name)
+    chamber_a, chamber_b = (sim.output(k) for k in sim.tagged("chamber_pressure", name))
+    high, low = (sim.output(k) for k in sim.tagged("accumulator_pressure", name))
     summary = {
         "case": {"kind": KIND, "name": cfg.case.name, "file": str(loaded.path)},
         "sea_state": {
@@ -432,14 +459,14 @@ def run(loaded: LoadedCase) -> CaseResult:
         },
         **end_stop_summary(sim, end_stops_of(cfg.end_stops, 0.5 * cfg.pto.cylinder.stroke)),
         "oil_conservation": {"relative_change": float(np.max(np.abs(oil / oil[0] - 1.0)))},
-        "accumulators": accumulator_check(sim, pto),
+        "accumulators": accumulator_check(sim, pto, name),
         "pressures": {
-            name: _pick(moments(sim.output(f"pto.{col}")[sel]), "mean", "min", "max")
-            for name, col in (
-                ("chamber_a", "pressure_a"),
-                ("chamber_b", "pressure_b"),
-                ("high_pressure", "pressure_hp"),
-                ("low_pressure", "pressure_lp"),
+            key: _pick(moments(p[sel]), "mean", "min", "max")
+            for key, p in (
+                ("chamber_a", chamber_a),
+                ("chamber_b", chamber_b),
+                ("high_pressure", high),
+                ("low_pressure", low),
             )
         },
     }
@@ -455,15 +482,12 @@ def run(loaded: LoadedCase) -> CaseResult:
                 "normal_force": ("time", normal_force),
                 "excitation_force": ("time", sim.output(f"{sim.dof}.excitation_force")),
                 "radiation_force": ("time", sim.output(f"{sim.dof}.radiation_force")),
-                "pto_force": (
-                    "time",
-                    sim.output("pto.oil_force") - sim.output("pto.friction_force"),
-                ),
-                "seal_friction_force": ("time", sim.output("pto.friction_force")),
-                "pressure_a": ("time", sim.output("pto.pressure_a")),
-                "pressure_b": ("time", sim.output("pto.pressure_b")),
-                "pressure_hp": ("time", sim.output("pto.pressure_hp")),
-                "pressure_lp": ("time", sim.output("pto.pressure_lp")),
+                "pto_force": ("time", sim.by_tag("pto_force", name)),
+                "seal_friction_force": ("time", sim.by_tag("seal_friction_force", name)),
+                "pressure_a": ("time", chamber_a),
+                "pressure_b": ("time", chamber_b),
+                "pressure_hp": ("time", high),
+                "pressure_lp": ("time", low),
                 "latched": ("time", sim.clamped.astype(np.int8)),
             },
             coords={"time": t},

@@ -50,9 +50,11 @@ TAGS = {
     "stroke_velocity": "relative velocity of a PTO's mount, v_a - v_b [m/s or rad/s]",
     "absorbed_power": "power a PTO takes from the bodies [W]",
     "seal_normal_force": "normal force of a piston seal on its bore [N]",
+    "seal_friction_force": "friction force of a piston seal on its bore [N]",
     "sealed_pressure": "pressure difference across a piston seal [Pa]",
     "chamber_pressure": "pressure of a cylinder chamber [Pa]",
     "accumulator_pressure": "gas pressure of an accumulator [Pa]",
+    "oil_volume": "oil held by a closed hydraulic circuit, conserved [m3]",
     "contact_force": "end-stop contact force [N]",
 }
 

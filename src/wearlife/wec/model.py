@@ -127,6 +127,18 @@ class WecResult:
             and (prefix is None or str(k).startswith(prefix))
         ]
 
+    def by_tag(self, tag: str, component: str | None = None) -> np.ndarray:
+        """The one output tagged ``tag`` (of ``component`` when given), e.g. the seal force.
+
+        Raises ``KeyError`` when no output or more than one carries the tag: a machine with
+        two PTOs must name the component.
+        """
+        names = self.tagged(tag, component)
+        if len(names) != 1:
+            where = "" if component is None else f" of {component!r}"
+            raise KeyError(f"{len(names)} outputs{where} tagged {tag!r}: {names}; need one")
+        return self.dataset[names[0]].values
+
     @property
     def dof(self) -> str:
         """The DOF the convenience properties refer to (the controlled / first DOF)."""
