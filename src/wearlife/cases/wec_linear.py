@@ -1,10 +1,13 @@
 """The ``wec_linear`` case: the hemisphere of Yang, Hals & Moan, irregular sea, linear PTO.
 
 sea state -> harmonics (random phases) -> excitation force (shipped hemisphere table) ->
-Cummins body with state-space radiation and the :class:`~wearlife.wec.forces.LinearPTO`
-component (and any ``[[components]]`` on the buoy: a mooring, ...), on the one WEC kernel and
-solver (:mod:`wearlife.wec.model`) -> motion statistics and spectra -> (with a ``[wear]``
-table) sliding, wear and life via :func:`wearlife.reliability.motion_life.analyse_motion`.
+Cummins body with state-space radiation and the machine's components
+(:func:`machine_components`: the ``[pto]`` and ``[end_stops]`` tables translated to a
+component list, then any ``[[components]]`` on the buoy: a mooring, ...), on the one WEC
+kernel and solver (:mod:`wearlife.wec.model`) -> motion statistics and spectra -> (with a
+``[wear]`` table) sliding, wear and life via
+:func:`wearlife.reliability.motion_life.analyse_motion`. The PTO force the runner reports is
+found by its tag (:data:`wearlife.wec.component.TAGS`), not by component name.
 """
 
 from __future__ import annotations
@@ -12,6 +15,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
+from wearlife.cases.wec_bodies import pto_component
 from wearlife.config import LoadedCase
 from wearlife.config.record import AnalysisSection
 from wearlife.config.wec_linear import KIND, PAPER_HALF_STROKE, WecLinearCase
@@ -23,7 +27,7 @@ from wearlife.results import HEAVE_LONG_NAMES, CaseResult, annotate
 from wearlife.stats import moments
 from wearlife.waves.analysis import record_spectrum, spectral_peak
 from wearlife.waves.sea import input_density, ramp_factor, sea_of
-from wearlife.waves.synthesis import warn_if_repeating
+from wearlife.waves.synthesis import WaveComponents, warn_if_repeating
 from wearlife.wec.body import Body
 from wearlife.wec.forces import LinearPTO
 from wearlife.wec.large_motion import (
@@ -33,7 +37,24 @@ from wearlife.wec.large_motion import (
 )
 from wearlife.wec.model import Excitation, WecMachine, simulate
 
-__all__ = ["KIND", "run"]
+__all__ = ["KIND", "machine_components", "run"]
+
+
+def machine_components(cfg: WecLinearCase, sea: WaveComponents | None, grid: np.ndarray) -> tuple:
+    """The machine of a ``wec_linear`` case as a component list, in the order the kernel sums.
+
+    The case's tables translated to components on the buoy's heave: ``[pto]`` (the linear
+    PTO), the large-motion components of ``[buoy] hydrostatics`` and ``[end_stops]``
+    (:func:`wearlife.wec.large_motion.large_motion_components`; the stops at Yang, Hals &
+    Moan's 3 m half-stroke, the case having no cylinder), then its ``[[components]]``.
+    ``sea`` and ``grid`` [s] are those of the excitation.
+    """
+    stops = end_stops_of(cfg.end_stops, half_stroke=PAPER_HALF_STROKE)
+    return (
+        LinearPTO(damping=cfg.pto.damping, stiffness=cfg.pto.stiffness),
+        *large_motion_components(cfg.buoy, stops, sea, grid, cfg.sea_state.ramp),
+        *cfg.extra_components(),
+    )
 
 
 def run(loaded: LoadedCase) -> CaseResult:
@@ -49,15 +70,11 @@ def run(loaded: LoadedCase) -> CaseResult:
     body = Body.heave_from_fit(mass=mass, coeffs=coeffs, rad=rad)
     edt = cfg.solver.excitation_dt or cfg.solver.dt
     grid = np.arange(round(sea_cfg.duration / edt) + 2) * edt
-    # no PTO geometry here: the stroke is Yang, Hals & Moan's 6 m (Yang, Hals & Moan)
+    components = machine_components(cfg, sea, grid)
     stops = end_stops_of(cfg.end_stops, half_stroke=PAPER_HALF_STROKE)
     machine = WecMachine(
         body=body,
-        components=(
-            LinearPTO(damping=cfg.pto.damping, stiffness=cfg.pto.stiffness),
-            *large_motion_components(cfg.buoy, stops, sea, grid, sea_cfg.ramp),
-            *cfg.extra_components(),
-        ),
+        components=components,
         excitation=Excitation(dt=edt, force=excitation_force(coeffs, sea, grid, sea_cfg.ramp)),
     )
     response = simulate(
@@ -69,6 +86,7 @@ def run(loaded: LoadedCase) -> CaseResult:
         initial_velocity=cfg.buoy.initial_velocity,
     )
     dof = body.dofs[0]
+    pto_force = response.by_tag("pto_force", pto_component(components).name)
     t = response.time
     eta = np.zeros_like(t) if sea is None else sea.elevation(t) * ramp_factor(t, sea_cfg.ramp)
     window = sea_cfg.stats_window or (float(t[0]), float(t[-1]))
@@ -89,7 +107,7 @@ def run(loaded: LoadedCase) -> CaseResult:
                 "velocity": ("time", response.velocity),
                 "excitation_force": ("time", response.output(f"{dof}.excitation_force")),
                 "radiation_force": ("time", response.output(f"{dof}.radiation_force")),
-                "pto_force": ("time", response.output("pto.force")),
+                "pto_force": ("time", pto_force),
             },
             coords={"time": t},
         ),
@@ -135,9 +153,7 @@ def run(loaded: LoadedCase) -> CaseResult:
             "velocity": moments(response.velocity[sel], with_cov=False),
             "wave_elevation": moments(eta[sel], with_cov=False),
             "spectral_peak": peaks["heave"],
-            "pto_power_mean": float(
-                np.mean(-response.output("pto.force")[sel] * response.velocity[sel])
-            ),
+            "pto_power_mean": float(np.mean(-pto_force[sel] * response.velocity[sel])),
         },
         **end_stop_summary(response, stops),
     }
