@@ -1,0 +1,64 @@
+"""Outputs found by tag are the physical quantities their tags name (the runners read them so).
+
+The ``wec`` runner reads the hydraulic PTO's force, seal forces, sealed pressure and oil volume
+by tag (:meth:`wearlife.wec.model.WecResult.by_tag`); here each tagged output of a driven
+cylinder is checked against its closed form from the chamber pressures: the PTO force
+F = p_A A_A - p_B A_B - F_f (Yang, Hals & Moan eq. 5), the sealed pressure p_A - p_B, the
+seal normal force N = F_pre + k_p dp tanh(dp / delta_p) (after their eq. 10), and the oil of
+the closed circuit conserved.
+"""
+
+import numpy as np
+import pytest
+
+from paper_pto import paper_pto
+from wearlife.wec.body import Body
+from wearlife.wec.forces import QuadraticDrag
+from wearlife.wec.hydraulic_pto import HydraulicPTO
+from wearlife.wec.model import WecMachine, simulate
+
+#: a test rig: the body is not integrated when the motion is prescribed
+RIG = Body.heave(
+    mass=1.0, added_mass_inf=0.0, stiffness=1.0, ar=np.zeros((0, 0)), br=np.zeros(0), cr=np.zeros(0)
+)
+PTO = paper_pto()
+
+
+@pytest.fixture(scope="module")
+def driven():
+    """The PTO (and a drag, which has no tagged output) driven by X = 0.5 sin(0.6 t)."""
+    machine = WecMachine(
+        body=RIG, components=(HydraulicPTO(pto=PTO), QuadraticDrag(coefficient=100.0))
+    )
+    return simulate(machine, prescribed=(0.5, 0.6), duration=40.0, dt=0.01, output_dt=0.01)
+
+
+def test_pto_force_is_oil_force_minus_seal_friction(driven):
+    pa, pb = (driven.output(k) for k in driven.tagged("chamber_pressure"))
+    cyl = PTO.cylinder
+    expected = pa * cyl.piston_area - pb * cyl.annulus_area - driven.by_tag("seal_friction_force")
+    assert np.max(np.abs(expected)) > 1e4  # the cylinder works
+    assert np.allclose(driven.by_tag("pto_force"), expected, rtol=1e-12, atol=1e-9)
+
+
+def test_sealed_pressure_and_normal_force_follow_the_chambers(driven):
+    pa, pb = (driven.output(k) for k in driven.tagged("chamber_pressure", "pto"))
+    dp = driven.by_tag("sealed_pressure")
+    assert np.array_equal(dp, pa - pb)
+    seal = PTO.seal
+    normal = seal.preload + seal.pressure_coefficient * dp * np.tanh(
+        dp / seal.pressure_regularisation
+    )
+    assert np.allclose(driven.by_tag("seal_normal_force", "pto"), normal, rtol=1e-12)
+
+
+def test_tagged_oil_volume_is_conserved(driven):
+    oil = driven.by_tag("oil_volume")
+    assert np.max(np.abs(oil / oil[0] - 1.0)) < 1e-9
+
+
+def test_a_tag_on_two_outputs_or_none_is_not_one_output(driven):
+    with pytest.raises(KeyError, match="2 outputs tagged 'chamber_pressure'"):
+        driven.by_tag("chamber_pressure")
+    with pytest.raises(KeyError, match="0 outputs of 'drag' tagged 'pto_force'"):
+        driven.by_tag("pto_force", "drag")
