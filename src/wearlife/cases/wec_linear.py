@@ -86,7 +86,9 @@ def run(loaded: LoadedCase) -> CaseResult:
         initial_velocity=cfg.buoy.initial_velocity,
     )
     dof = body.dofs[0]
-    pto_force = response.by_tag("pto_force", pto_component(components).name)
+    pto_name = pto_component(components).name
+    pto_force = response.by_tag("pto_force", pto_name)
+    stroke_velocity = response.by_tag("stroke_velocity", pto_name)
     t = response.time
     eta = np.zeros_like(t) if sea is None else sea.elevation(t) * ramp_factor(t, sea_cfg.ramp)
     window = sea_cfg.stats_window or (float(t[0]), float(t[-1]))
@@ -153,7 +155,7 @@ def run(loaded: LoadedCase) -> CaseResult:
             "velocity": moments(response.velocity[sel], with_cov=False),
             "wave_elevation": moments(eta[sel], with_cov=False),
             "spectral_peak": peaks["heave"],
-            "pto_power_mean": float(np.mean(-pto_force[sel] * response.velocity[sel])),
+            "pto_power_mean": float(np.mean(-pto_force[sel] * stroke_velocity[sel])),
         },
         **end_stop_summary(response, stops),
     }
