@@ -145,7 +145,7 @@ def model_from_config(
         dofs=dofs,
         radiation=rad,
         machine=machine,
-        pto=component.pto if isinstance(component, HydraulicPTO) else None,
+        pto=component.pto if isinstance(getattr(component, "pto", None), PTO) else None,
         stops=stops,
         pto_component=component,
     )
@@ -274,8 +274,16 @@ def analyse_wear(
 
 
 def _relative(model: BodiesModel, sim: WecResult, what: str) -> np.ndarray:
-    """x_a - x_b (or v_a - v_b) of the PTO's mount [m or m/s]; b = fixed: x_a."""
+    """The PTO's stroke (or its rate) [m or m/s, rad or rad/s].
+
+    Its output tagged ``stroke`` / ``stroke_velocity`` where it has one (a cylinder on a
+    linkage: the cylinder's stroke s(θ)), else x_a - x_b (v_a - v_b) of its mount; b = fixed:
+    x_a.
+    """
     pto = model.pto_component
+    tagged = sim.tagged("stroke" if what == "position" else "stroke_velocity", pto.name)
+    if tagged:
+        return sim.output(tagged[0])
     value = sim.output(f"{pto.dof}.{what}")
     if pto.other is not None:
         value = value - sim.output(f"{pto.other}.{what}")
@@ -355,8 +363,7 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecBodiesCase) -> StateResu
             "beyond_half_stroke_fraction"
         ]
         extras |= accumulator_check(sim, model.pto, model.pto_component.name)
-        oil = sim.output(f"{model.pto_component.name}.oil_volume")
-        extras["oil_relative_change"] = float(np.max(np.abs(oil / oil[0] - 1.0)))
+        extras["oil_relative_change"] = _oil(sim, model)["relative_change"]
     return replace(result, extras=extras)
 
 
@@ -472,8 +479,7 @@ def run(loaded: LoadedCase) -> CaseResult:
         **end_stop_summary(response, model.stops, (xr_, vr)),
     }
     if hydraulic:
-        oil = response.output(f"{pto.name}.oil_volume")
-        summary["oil_conservation"] = {"relative_change": float(np.max(np.abs(oil / oil[0] - 1)))}
+        summary["oil_conservation"] = _oil(response, model)
         summary["accumulators"] = accumulator_check(response, model.pto, pto.name)
         summary["pressures"] = {
             name: _pick(
@@ -514,6 +520,16 @@ def run(loaded: LoadedCase) -> CaseResult:
         datasets["wear"] = wear.timeseries
         figures.update(wear.figures())
     return CaseResult(summary=summary, datasets=datasets, figures=figures)
+
+
+def _oil(response: WecResult, model: BodiesModel) -> dict:
+    """Largest relative change of the oil volume of each hydraulic circuit, and of all [-]."""
+    by = {}
+    for c in model.machine.components:
+        if any(o.name == "oil_volume" for o in c.outputs):
+            oil = response.output(f"{c.name}.oil_volume")
+            by[c.name] = float(np.max(np.abs(oil / oil[0] - 1)))
+    return {"relative_change": max(by.values()), "by_component": by}
 
 
 def _energy(response: WecResult, i0: int, i1: int) -> dict:

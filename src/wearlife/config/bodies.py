@@ -9,6 +9,19 @@ lists its floating bodies and names the two ends of its PTO::
     body = "float"                                # the body's name in that file (default name)
     # mass = 7.2583e5                             # kg; default the displaced mass rho V
 
+A body hinged to a fixed base (a bottom-hinged flap) moves in one coordinate, its hinge angle
+[rad] (:class:`wearlife.hydro.hinge.HingedBody`; the base is left out)::
+
+    [[bodies]]
+    name = "flap"
+    hydrodynamics = "wearlife:oswec_flap_capytaine.nc"   # the flap's six DOFs about r
+    body = "oswec_flap"
+    reference_point = [0.0, 0.0, -3.9]            # r, the file's rotation centre [m]
+    hinge = [0.0, 0.0, -8.9]                      # H, on the vertical through r; axis y [m]
+    mass = 127000.0                               # kg
+    centre_of_mass = [0.0, 0.0, -3.9]             # G [m]
+    inertia = 1.85e6                              # about the axis through G along y [kg m^2]
+
     [[bodies]]
     name = "spar"
     hydrodynamics = "data/rm3_wamit.out"
@@ -41,6 +54,7 @@ import xarray as xr
 from pydantic import Field, ValidationError, field_validator, model_validator
 
 from wearlife.config.base import (
+    FiniteFloat,
     Model,
     NonNegativeFloat,
     PositiveFloat,
@@ -63,10 +77,14 @@ from wearlife.config.wec import (
 from wearlife.errors import InputError
 from wearlife.hydro.dataset import SEPARATOR, bodies, dof_name, select_dofs, split_dof
 from wearlife.hydro.frequency_response import FrequencyResponse, LinearPTO, frequency_response
+from wearlife.hydro.hinge import HingedBody
 from wearlife.hydro.load import load_hydrodynamics
 
 FIXED = "fixed"  # the name of the fixed reference (sea bed) in ``pto.between``
 Mode = Literal["Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"]
+Point = list[FiniteFloat]
+#: the fields of a hinged body (``hinge`` given) that a free body does not take
+HINGE_FIELDS = ("reference_point", "centre_of_mass", "inertia")
 
 
 class BodySection(Model):
@@ -88,6 +106,89 @@ class BodySection(Model):
         max_length=3,
     )
     dofs: list[Mode] = Field(["Heave"], description="modes the body moves in", min_length=1)
+    hinge: Point | None = Field(
+        None,
+        description="hinge point H (x, y, z) of a body hinged to a fixed base, axis along y; "
+        "its one DOF is then the hinge angle (Pitch) [m]",
+        min_length=3,
+        max_length=3,
+    )
+    axis: Literal["Pitch"] = Field(
+        "Pitch", description="hinge axis: 'Pitch' (along y, the flap turning in x-z) only"
+    )
+    reference_point: Point | None = Field(
+        None,
+        description="the point the file's six modes are about (its rotation centre), hinged "
+        "body [m]",
+        min_length=3,
+        max_length=3,
+    )
+    centre_of_mass: Point | None = Field(
+        None, description="centre of mass G (x, y, z), hinged body [m]", min_length=3, max_length=3
+    )
+    inertia: PositiveFloat | None = Field(
+        None, description="moment of inertia about the axis through G along y, hinged body [kg m^2]"
+    )
+
+    @model_validator(mode="before")
+    @classmethod
+    def _hinge_angle(cls, data: object) -> object:
+        """A hinged body's DOF is its hinge angle (``dofs`` defaults to ['Pitch'])."""
+        if isinstance(data, dict) and data.get("hinge") is not None and "dofs" not in data:
+            return {**data, "dofs": ["Pitch"]}
+        return data
+
+    @field_validator("axis", mode="before")
+    @classmethod
+    def _pitch_only(cls, value: object) -> object:
+        if value != "Pitch":
+            raise ValueError(
+                "must be 'Pitch': a hinge along y (the flap turning in the x-z plane, waves "
+                "along x); other hinge axes are not supported"
+            )
+        return value
+
+    @model_validator(mode="after")
+    def _hinged(self) -> Self:
+        given = [k for k in HINGE_FIELDS if getattr(self, k) is not None]
+        if self.hinge is None:
+            if given:
+                raise cross_field_error(
+                    given[0], getattr(self, given[0]), "is for a hinged body; give @hinge or remove it"
+                )
+            return self
+        for key in (*HINGE_FIELDS, "mass"):
+            if getattr(self, key) is None:
+                raise cross_field_error(key, "<missing>", "is required for a hinged body (@hinge)")
+        if self.moments_of_inertia is not None:
+            raise cross_field_error(
+                "moments_of_inertia",
+                self.moments_of_inertia,
+                "is for a free body; a hinged body takes @inertia about its centre of mass",
+            )
+        if self.dofs != ["Pitch"]:
+            raise cross_field_error(
+                "dofs", self.dofs, "a hinged body moves in its hinge angle only: ['Pitch']"
+            )
+        return self
+
+    def hinged(self) -> HingedBody | None:
+        """The :class:`HingedBody` of a hinged body (None for a free one).
+
+        Raises :class:`InputError` naming ``bodies.<k>.hinge`` and its fields through
+        :func:`check_bodies`.
+        """
+        if self.hinge is None:
+            return None
+        return HingedBody(
+            body=self.file_body,
+            hinge=tuple(self.hinge),
+            reference_point=tuple(self.reference_point),
+            mass=float(self.mass),
+            center_of_mass=tuple(self.centre_of_mass),
+            inertia=float(self.inertia),
+            axis=self.axis,
+        )
 
     @field_validator("name")
     @classmethod
@@ -249,6 +350,8 @@ def check_bodies(section: MultiBodySection) -> MultiBodySection:
     for k, name in enumerate(names):
         if name in names[:k]:
             raise InputError(f"bodies.{k}.name", name, "is given twice; body names must differ")
+    for k, body in enumerate(section.bodies):
+        _check_hinge(body, k, len(section.bodies))
     if section.pto is None:
         return section
     a, b = section.pto.between
@@ -271,6 +374,35 @@ def check_bodies(section: MultiBodySection) -> MultiBodySection:
                     f"body '{end}' does not move in it (its dofs: {', '.join(body.dofs)})",
                 )
     return section
+
+
+#: HingedBody's field names -> the case file's keys
+_HINGE_KEYS = {
+    "hinge.point": "hinge",
+    "hinge.reference_point": "reference_point",
+    "hinge.center_of_mass": "centre_of_mass",
+    "hinge.mass": "mass",
+    "hinge.inertia": "inertia",
+    "hinge.axis": "axis",
+}
+
+
+def _check_hinge(body: BodySection, k: int, count: int) -> None:
+    """A hinged body's geometry (hinge on the vertical through r), and alone in its case."""
+    if body.hinge is None:
+        return
+    if count > 1:
+        raise InputError(
+            f"bodies.{k}.hinge",
+            body.hinge,
+            "a hinged body must be the case's only [[bodies]] table (its base is fixed and "
+            "left out; other moving bodies are not supported beside it)",
+        )
+    try:
+        body.hinged()
+    except InputError as exc:
+        key = _HINGE_KEYS.get(exc.field, "hinge")
+        raise InputError(f"bodies.{k}.{key}", getattr(body, key), exc.allowed) from None
 
 
 def parse_bodies(data: dict) -> MultiBodySection:
@@ -326,7 +458,14 @@ def bodies_dataset(section: HydroBodiesSection, base: Path) -> tuple[xr.Dataset,
         raise InputError(
             "bodies.body", [b.file_body for b in section.bodies], "names one body twice"
         )
-    ds = select_dofs(ds, [dof_name(b.file_body, m) for b in section.bodies for m in b.dofs])
+    hinged = section.bodies[0].hinged()
+    if hinged is not None:
+        try:
+            ds = hinged.dataset(ds)
+        except InputError as exc:
+            raise InputError("bodies.0.body", hinged.body, f"{exc.allowed} ({path.name})") from None
+    else:
+        ds = select_dofs(ds, [dof_name(b.file_body, m) for b in section.bodies for m in b.dofs])
     masses = {
         b.name: float(b.mass) if b.mass is not None else float(ds["mass"].sel(body=b.file_body))
         for b in section.bodies

@@ -15,6 +15,19 @@ float, a field of one of the nested types of :data:`SECTIONS` takes that type's 
 case-file keys at the component's level (the hydraulic PTO's ``[components.cylinder]``,
 ``[components.valve]``..., the end stops' ``lower``, ``upper``, ``law``...). The tables form a
 pydantic union discriminated by ``type`` (:data:`ComponentSection`).
+
+A hydraulic cylinder on the linkage of a hinged flap (``type = "linkage_cylinder"``) takes
+its pins in the plane the flap turns in, (x, z) [m], beside the hydraulic PTO's sub-tables::
+
+    [[components]]
+    type = "linkage_cylinder"
+    name = "cylinder_fore"
+    on = "flap"                        # a hinged body; mode = "Pitch"
+    mode = "Pitch"
+    hinge = [0.0, -8.9]                # the flap's hinge (x, z), as its [[bodies]] hinge
+    rod_end = [0.0, -5.9]              # rod-end pin on the flap, flap upright
+    barrel = [4.0, -8.9]               # barrel pin on the base
+    [components.cylinder]              # ... and [components.valve], ... as hydraulic_pto
 """
 
 from __future__ import annotations
@@ -40,6 +53,7 @@ from wearlife.dynamics.end_stops import EndStops
 from wearlife.errors import InputError
 from wearlife.hydraulics.pto import PTO
 from wearlife.hydro.dataset import dof_name
+from wearlife.wec.linkage_cylinder import Linkage
 from wearlife.wec.registry import COMPONENTS
 
 FIXED = "fixed"  # the sea bed, as the second end of ``between``
@@ -57,10 +71,41 @@ def _end_stops(section: EndStopsSection, path: str) -> EndStops:
     return section.stops(0.0)
 
 
+class LinkageSection(Model):
+    """The pins of a cylinder on a hinged flap, in the plane the flap turns in (x, z) [m]."""
+
+    hinge: list[FiniteFloat] = Field(
+        description="hinge H (x, z), the flap's [[bodies]] hinge [m]", min_length=2, max_length=2
+    )
+    rod_end: list[FiniteFloat] = Field(
+        description="rod-end pin on the flap (x, z), flap upright [m]", min_length=2, max_length=2
+    )
+    barrel: list[FiniteFloat] = Field(
+        description="barrel pin on the fixed base (x, z) [m]", min_length=2, max_length=2
+    )
+    mid_length: FiniteFloat | None = Field(
+        None, description="pin-to-pin length at mid-stroke; default the length, flap upright [m]"
+    )
+
+
+def _linkage(section: LinkageSection, path: str) -> Linkage:
+    try:
+        return Linkage(
+            hinge=tuple(section.hinge),
+            rod_end=tuple(section.rod_end),
+            barrel=tuple(section.barrel),
+            mid_length=section.mid_length,
+        )
+    except InputError as exc:
+        key = exc.field.removeprefix("linkage.")
+        raise InputError(f"{path}.{key}", exc.value, exc.allowed) from None
+
+
 #: nested parameter types -> (their case-file section, its converter (section, path) -> value)
 SECTIONS: dict[type, tuple[type[Model], Callable[[Any, str], Any]]] = {
     PTO: (PtoSection, lambda s, path: pto_from_config(s)),
     EndStops: (EndStopsSection, _end_stops),
+    Linkage: (LinkageSection, _linkage),
 }
 
 
@@ -240,7 +285,15 @@ def build_components(
     for k, (s, (dof, other)) in enumerate(zip(sections, mounts, strict=True)):
         cls = type(s)._component  # type: ignore[attr-defined]
         nested = type(s)._nested  # type: ignore[attr-defined]
-        kwargs: dict[str, Any] = {"dof": dof, "other": other, "name": s.name}
+        kwargs: dict[str, Any] = {"dof": dof, "name": s.name}
+        if any(f.name == "other" for f in dataclasses.fields(cls)):
+            kwargs["other"] = other
+        elif other is not None:
+            raise InputError(
+                f"components.{k}.between",
+                s.between,
+                f"a {s.type} acts between one body and the fixed base: use on = 'body'",
+            )
         for f in dataclasses.fields(cls):
             if f.name in MOUNT_FIELDS or not f.init:
                 continue

@@ -14,6 +14,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Literal, Self
 
+import numpy as np
 from pydantic import Field, model_validator
 
 from wearlife.config.base import CaseMeta, Model
@@ -91,6 +92,7 @@ class WecBodiesCase(Model):
         self.stops()
         if self.components is not None:
             build_components(self.components, self.body_modes)
+            self._check_linkages()
         if "coupling" in self.hydrodynamics.model_fields_set and len(self.bodies) < 2:
             raise InputError(
                 "hydrodynamics.coupling",
@@ -108,6 +110,25 @@ class WecBodiesCase(Model):
             for b in self.bodies
         ]
         return self.model_copy(update={"bodies": bodies})
+
+    def _check_linkages(self) -> None:
+        """Each cylinder on a linkage is on a hinged body, its ``hinge`` the body's (x, z)."""
+        bodies = {b.name: b for b in self.bodies}
+        for k, c in enumerate(self.components):
+            if not hasattr(c, "rod_end"):
+                continue
+            body = bodies[c.ends[0]]
+            if body.hinge is None:
+                raise InputError(
+                    f"components.{k}.on", c.on, "must name a hinged body (a [[bodies]] hinge)"
+                )
+            own = [body.hinge[0], body.hinge[2]]
+            if not np.allclose(c.hinge, own, rtol=0.0, atol=1e-9):
+                raise InputError(
+                    f"components.{k}.hinge",
+                    c.hinge,
+                    f"must be the hinge (x, z) of body '{body.name}': {own} m",
+                )
 
     @property
     def body_modes(self) -> dict[str, list[str]]:

@@ -12,6 +12,8 @@ from wearlife.wec.end_stops import EndStopsComponent
 from wearlife.wec.forces import LinearPTO, MooringSpring, QuadraticDrag
 from wearlife.wec.hydraulic_pto import HydraulicPTO
 from wearlife.wec.linear_generator import LinearGenerator
+from wearlife.wec.linkage_cylinder import LinkageCylinder
+from wearlife.wec.rotary_pto import RotaryPTO
 
 COMPONENTS: dict[str, type] = {
     "linear_pto": LinearPTO,
@@ -20,4 +22,6 @@ COMPONENTS: dict[str, type] = {
     "drag": QuadraticDrag,
     "mooring": MooringSpring,
     "end_stops": EndStopsComponent,
+    "rotary_pto": RotaryPTO,
+    "linkage_cylinder": LinkageCylinder,
 }
