@@ -130,6 +130,11 @@ class BodySection(Model):
         None, description="moment of inertia about the axis through G along y, hinged body [kg m^2]"
     )
 
+    displaced_volume: PositiveFloat | None = Field(
+        None,
+        description="displaced volume V, hinged body; default the file's body mass over rho [m^3]",
+    )
+
     @model_validator(mode="before")
     @classmethod
     def _hinge_angle(cls, data: object) -> object:
@@ -150,11 +155,13 @@ class BodySection(Model):
 
     @model_validator(mode="after")
     def _hinged(self) -> Self:
-        given = [k for k in HINGE_FIELDS if getattr(self, k) is not None]
+        given = [k for k in (*HINGE_FIELDS, "displaced_volume") if getattr(self, k) is not None]
         if self.hinge is None:
             if given:
                 raise cross_field_error(
-                    given[0], getattr(self, given[0]), "is for a hinged body; give @hinge or remove it"
+                    given[0],
+                    getattr(self, given[0]),
+                    "is for a hinged body; give @hinge or remove it",
                 )
             return self
         for key in (*HINGE_FIELDS, "mass"):
@@ -188,6 +195,7 @@ class BodySection(Model):
             center_of_mass=tuple(self.centre_of_mass),
             inertia=float(self.inertia),
             axis=self.axis,
+            displaced_volume=self.displaced_volume,
         )
 
     @field_validator("name")
@@ -384,6 +392,7 @@ _HINGE_KEYS = {
     "hinge.mass": "mass",
     "hinge.inertia": "inertia",
     "hinge.axis": "axis",
+    "hinge.displaced_volume": "displaced_volume",
 }
 
 
@@ -464,6 +473,14 @@ def bodies_dataset(section: HydroBodiesSection, base: Path) -> tuple[xr.Dataset,
             ds = hinged.dataset(ds)
         except InputError as exc:
             raise InputError("bodies.0.body", hinged.body, f"{exc.allowed} ({path.name})") from None
+        restoring = float(ds["hydrostatic_stiffness"].values[0, 0])
+        if not restoring > 0.0:
+            raise InputError(
+                "bodies.0.mass",
+                hinged.mass,
+                f"leaves the body unstable about its hinge: restoring {restoring:.4g} N m/rad "
+                "<= 0 (the weight's moment exceeds the buoyancy's)",
+            )
     else:
         ds = select_dofs(ds, [dof_name(b.file_body, m) for b in section.bodies for m in b.dofs])
     masses = {

@@ -1,0 +1,150 @@
+"""The flap's case files (examples/oswec_*.toml): frequency domain, budget, oil, seal, errors.
+
+``oswec_linear.toml`` (WEC-Sim's OSWEC with its rotary damper, H 2.5 m, T 8 s): the time
+domain's steady flap angle amplitude and mean power within 1 % of the frequency domain of the
+same hinge-angle coefficients, the energy budget within 1 %. ``oswec_hydraulic.toml`` (two
+cylinders on a linkage, irregular sea), shortened to 300 s: the stroke is the linkage's s(θ)
+of the flap angle, the budget closes within 1 %, each circuit's oil is conserved, the seal's
+wear and life come from the first cylinder's stroke and normal force. Bad input is one line
+naming the TOML path, exit status 2.
+"""
+
+from __future__ import annotations
+
+import tomllib
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from wearlife.cases import run_case
+from wearlife.cli import main
+from wearlife.config import parse_case
+from wearlife.errors import InputError
+from wearlife.wec.linkage_cylinder import Linkage
+
+EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
+LINEAR = EXAMPLES / "oswec_linear.toml"
+HYDRAULIC = EXAMPLES / "oswec_hydraulic.toml"
+SHORT = {"duration": 300.0, "stats_window": [150.0, 300.0]}
+
+
+def _data(path: Path, sea: dict | None = None) -> dict:
+    data = tomllib.loads(path.read_text())
+    data["sea_state"].update(sea or {})
+    return data
+
+
+@pytest.fixture(scope="module")
+def linear():
+    return run_case(parse_case(_data(LINEAR), LINEAR))
+
+
+@pytest.fixture(scope="module")
+def hydraulic():
+    return run_case(parse_case(_data(HYDRAULIC, SHORT), HYDRAULIC))
+
+
+def test_linear_flap_matches_the_frequency_domain(linear):
+    """Steady angle amplitude [rad] and mean damper power within 1 %; budget within 1 %."""
+    s = linear.summary
+    fd = s["frequency_domain"]
+    assert s["hydro"]["dofs"] == ["flap__Pitch"]
+    td_angle = s["motion"]["steady"]["amplitude"]["flap"]
+    assert td_angle == pytest.approx(fd["amplitude"]["flap"], rel=0.01)
+    assert s["motion"]["pto_power_mean"] == pytest.approx(fd["pto_power_mean"], rel=0.01)
+    e = s["energy_balance"]
+    assert abs(e["relative_residual"]) < 0.01
+    assert abs(e["window_relative_residual"]) < 0.01
+    # the damper's absorbed power is c θ̇²: the useful power of the budget
+    assert e["generator_mean_power"] == pytest.approx(e["absorbed_mean_power"], rel=0.01)
+
+
+def test_hydraulic_flap_stroke_budget_oil_and_seal(hydraulic):
+    """Stroke = s(θ) of the first cylinder's linkage; budget < 1 %; oil of both circuits."""
+    ts = hydraulic.datasets["timeseries"]
+    cfg = tomllib.loads(HYDRAULIC.read_text())
+    pins = cfg["components"][0]
+    linkage = Linkage(
+        hinge=tuple(pins["hinge"]), rod_end=tuple(pins["rod_end"]), barrel=tuple(pins["barrel"])
+    )
+    theta = ts["position"].sel(body="flap").values
+    stroke = np.array([linkage.stroke(x)[0] for x in theta])
+    np.testing.assert_allclose(ts["relative_position"].values, stroke, rtol=0, atol=1e-12)
+    s = hydraulic.summary
+    e = s["energy_balance"]
+    assert e["input_J"] > 0.0 and e["pto_J"] > 0.0
+    assert abs(e["relative_residual"]) < 0.01
+    assert abs(e["window_relative_residual"]) < 0.01
+    oil = s["oil_conservation"]["by_component"]
+    assert set(oil) == {"cylinder_fore", "cylinder_aft"}
+    assert max(oil.values()) < 1e-6
+    assert s["motion"]["stroke"]["beyond_half_stroke_fraction"] == 0.0
+    # seal wear: K p v with p = mean N / A_con over the window (Yang, Hals & Moan eq. 21)
+    wear = cfg["wear"]
+    sel = (ts["time"] >= SHORT["stats_window"][0]) & (ts["time"] <= SHORT["stats_window"][1])
+    n_mean = float(ts["normal_force"].values[sel.values].mean())
+    assert s["wear"]["contact_pressure"] == pytest.approx(n_mean / wear["contact_area"], rel=1e-9)
+    speed = np.abs(ts["relative_velocity"].values[sel.values]).mean()
+    assert s["sliding"]["mean_speed"] == pytest.approx(speed, rel=0.02)
+    assert s["life"]["hours"] == pytest.approx(
+        wear["allowed_wear"] / s["wear"]["wear_rate_m_per_s"] / 3600.0, rel=1e-9
+    )
+
+
+def _bodies(**change) -> dict:
+    data = _data(LINEAR)
+    data["bodies"][0].update(change)
+    return data
+
+
+@pytest.mark.parametrize(
+    ("data", "match"),
+    [
+        (_bodies(hinge=[1.0, 0.0, -8.9]), r"^bodies\.0\.hinge = \[1\.0, 0\.0, -8\.9\]: must lie "),
+        (_bodies(axis="Roll"), r"^bodies\.0\.axis = 'Roll': .*must be 'Pitch'"),
+        (_bodies(dofs=["Heave"]), r"^bodies\.0\.dofs = \['Heave'\]: a hinged body moves"),
+        (
+            _bodies(inertia=None),
+            r"^bodies\.0\.inertia = '<missing>': is required for a hinged body",
+        ),
+    ],
+)
+def test_bad_hinge_is_one_input_error(data, match):
+    if data["bodies"][0].get("inertia", 0) is None:
+        del data["bodies"][0]["inertia"]
+    with pytest.raises(InputError, match=match):
+        parse_case(data, LINEAR)
+
+
+@pytest.mark.parametrize(
+    ("change", "match"),
+    [
+        ({"rod_pin": [0.0, -5.9]}, r"^components\.0\.rod_pin = "),
+        ({"hinge": [0.0, -8.0]}, r"^components\.0\.hinge = \[0\.0, -8\.0\]: must be the hinge"),
+        ({"barrel": [0.0, -5.9]}, r"^components\.0\.barrel = .*must differ from the rod end"),
+        ({"on": None, "between": ["flap", "fixed"]}, r"^components\.0\.between = .*on = 'body'"),
+    ],
+)
+def test_bad_linkage_is_one_input_error(change, match):
+    data = _data(HYDRAULIC)
+    for key, value in change.items():
+        if value is None:
+            del data["components"][0][key]
+        else:
+            data["components"][0][key] = value
+    with pytest.raises(InputError, match=match):
+        parse_case(data, HYDRAULIC)
+
+
+def test_cli_hinge_off_the_vertical_exits_2(tmp_path, capsys):
+    """``wearlife run`` of a hinge off the vertical through r: one line, exit 2, no output."""
+    case = tmp_path / "case.toml"
+    case.write_text(
+        LINEAR.read_text().replace("hinge = [0.0, 0.0, -8.9]", "hinge = [0.5, 0, -8.9]")
+    )
+    out = tmp_path / "out"
+    assert main(["run", str(case), "-o", str(out)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("error: bodies.0.hinge = [0.5, 0.0, -8.9]: must")
+    assert not out.exists()
