@@ -80,13 +80,13 @@ def test_hydraulic_flap_stroke_budget_oil_and_seal(hydraulic):
     assert set(oil) == {"cylinder_fore", "cylinder_aft"}
     assert max(oil.values()) < 1e-6
     assert s["motion"]["stroke"]["beyond_half_stroke_fraction"] == 0.0
-    # seal wear: K p v with p = mean N / A_con over the window (Yang, Hals & Moan eq. 21)
+    # seal wear on the cylinder: its |ṡ| (not the flap's θ̇), p = mean N / A_con, life
     wear = cfg["wear"]
     sel = (ts["time"] >= SHORT["stats_window"][0]) & (ts["time"] <= SHORT["stats_window"][1])
     n_mean = float(ts["normal_force"].values[sel.values].mean())
     assert s["wear"]["contact_pressure"] == pytest.approx(n_mean / wear["contact_area"], rel=1e-9)
     speed = np.abs(ts["relative_velocity"].values[sel.values]).mean()
-    assert s["sliding"]["mean_speed"] == pytest.approx(speed, rel=0.02)
+    assert s["sliding"]["mean_abs_velocity"] == pytest.approx(speed, rel=1e-3)
     assert s["life"]["hours"] == pytest.approx(
         wear["allowed_wear"] / s["wear"]["wear_rate_m_per_s"] / 3600.0, rel=1e-9
     )
@@ -123,7 +123,6 @@ def test_bad_hinge_is_one_input_error(data, match):
         ({"rod_pin": [0.0, -5.9]}, r"^components\.0\.rod_pin = "),
         ({"hinge": [0.0, -8.0]}, r"^components\.0\.hinge = \[0\.0, -8\.0\]: must be the hinge"),
         ({"barrel": [0.0, -5.9]}, r"^components\.0\.barrel = .*must differ from the rod end"),
-        ({"on": None, "between": ["flap", "fixed"]}, r"^components\.0\.between = .*on = 'body'"),
     ],
 )
 def test_bad_linkage_is_one_input_error(change, match):
@@ -135,6 +134,18 @@ def test_bad_linkage_is_one_input_error(change, match):
             data["components"][0][key] = value
     with pytest.raises(InputError, match=match):
         parse_case(data, HYDRAULIC)
+
+
+def test_cylinder_between_two_bodies_is_refused():
+    """A cylinder on a linkage acts between a flap and the fixed base, not between two bodies."""
+    rm3 = EXAMPLES / "rm3_linear.toml"
+    data = tomllib.loads(rm3.read_text())
+    cylinder = _data(HYDRAULIC)["components"][0]
+    del cylinder["on"]
+    data["components"] = [{**cylinder, "between": ["float", "spar"], "mode": "Heave"}]
+    del data["pto"]
+    with pytest.raises(InputError, match=r"^components\.0\.between = .*use on = 'body'"):
+        parse_case(data, rm3)
 
 
 def test_cli_hinge_off_the_vertical_exits_2(tmp_path, capsys):
