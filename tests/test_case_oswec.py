@@ -20,7 +20,10 @@ import pytest
 from wearlife.cases import run_case
 from wearlife.cli import main
 from wearlife.config import parse_case
+from wearlife.config.bodies import HydroBodiesSection, bodies_dataset
+from wearlife.config.paths import case_file_path
 from wearlife.errors import InputError
+from wearlife.hydro.load import load_hydrodynamics
 from wearlife.wec.linkage_cylinder import Linkage
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
@@ -159,3 +162,34 @@ def test_cli_hinge_off_the_vertical_exits_2(tmp_path, capsys):
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("error: bodies.0.hinge = [0.5, 0.0, -8.9]: must")
     assert not out.exists()
+
+
+def _flap_restoring(**change) -> float:
+    data = _bodies(**change)
+    section = HydroBodiesSection.model_validate({"bodies": data["bodies"]})
+    ds, _ = bodies_dataset(section, LINEAR.parent)
+    return float(ds["hydrostatic_stiffness"].values[0, 0])
+
+
+def test_displaced_volume_moves_the_restoring_by_its_buoyancy_moment():
+    """C_θθ grows by ρ g ΔV (z_r - z_H) when the displaced volume grows by ΔV."""
+    ds = _flap_file()
+    rho, g = float(ds.attrs["rho"]), float(ds.attrs["g"])
+    volume = float(ds["mass"].sel(body="oswec_flap")) / rho
+    base = _flap_restoring()
+    assert _flap_restoring(displaced_volume=volume) == pytest.approx(base, rel=1e-12)
+    more = _flap_restoring(displaced_volume=1.1 * volume)
+    assert more - base == pytest.approx(rho * g * 0.1 * volume * (-3.9 + 8.9), rel=1e-9)
+
+
+def test_top_heavy_flap_is_refused():
+    """A weight whose moment about the hinge outweighs the buoyancy's: one error, no run."""
+    with pytest.raises(
+        InputError, match=r"^bodies\.0\.mass = 10000000\.0: leaves the body unstable"
+    ):
+        _flap_restoring(mass=1.0e7)
+
+
+def _flap_file():
+    path = case_file_path("wearlife:oswec_flap_capytaine.nc", LINEAR.parent, "hydrodynamics")
+    return load_hydrodynamics(path)
