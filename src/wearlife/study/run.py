@@ -33,7 +33,7 @@ from wearlife.study.evaluate import DesignStates, design_metrics, sweep_designs
 from wearlife.study.front import feasible, non_dominated
 from wearlife.study.screening import SCREENED, screen_design, screening_error
 from wearlife.study.spec import METRICS, SCREENING_OF, StudySection, study_section
-from wearlife.sweep.registry import state_model_for
+from wearlife.sweep.run import check_sweepable
 from wearlife.sweep.states import SCATTER_FILE, STATES_DIR, diagram_for_case
 from wearlife.waves.scatter import ScatterDiagram, write_scatter
 
@@ -51,18 +51,8 @@ class Study:
 
 def _check_sweepable(loaded: LoadedCase) -> None:
     """The case runs in ``wearlife sweep`` and ``wearlife reliability`` (same refusals)."""
-    state_model_for(loaded.kind)
-    cfg = loaded.config
-    sea_kind = getattr(getattr(cfg, "sea_state", None), "kind", "irregular")
-    if sea_kind != "irregular":
-        raise InputError(
-            "sea_state.kind",
-            sea_kind,
-            "a study needs an irregular sea state (each state sets its Hs and period)",
-        )
-    if getattr(cfg, "wear", None) is None:
-        raise InputError("wear", None, "a study needs a [wear] table (the seal's wear and life)")
-    if getattr(cfg, "reliability", None) is None:
+    check_sweepable(loaded, "study")
+    if getattr(loaded.config, "reliability", None) is None:
         raise InputError("reliability", None, "a study needs a [reliability] table")
 
 

@@ -19,7 +19,7 @@ from __future__ import annotations
 import importlib
 import json
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
@@ -136,6 +136,28 @@ def check_sweep_options(
         check_scheduler_address(scheduler)
 
 
+def check_sweepable(loaded: LoadedCase, purpose: str = "sweep") -> Callable[..., StateResult]:
+    """The case's per-sea-state model; refuses a case that cannot be swept (one line).
+
+    A swept case needs an irregular sea state (each state sets its Hs and period) and a
+    ``[wear]`` table; ``purpose`` names the command in the message (``"sweep"``, ``"study"``).
+    """
+    model = state_model_for(loaded.kind)
+    cfg = loaded.config
+    sea_kind = getattr(getattr(cfg, "sea_state", None), "kind", "irregular")
+    if sea_kind != "irregular":
+        raise InputError(
+            "sea_state.kind",
+            sea_kind,
+            f"a {purpose} needs an irregular sea state (each state sets its Hs and period)",
+        )
+    if getattr(cfg, "wear", None) is None:
+        raise InputError(
+            "wear", None, f"a {purpose} needs a [wear] table (the seal's wear and life)"
+        )
+    return model
+
+
 def run_sweep(
     loaded: LoadedCase,
     folder: Path,
@@ -179,16 +201,7 @@ def run_sweep(
     )
     start = time.perf_counter()
     cfg = loaded.config
-    model = state_model_for(loaded.kind)
-    sea_kind = getattr(getattr(cfg, "sea_state", None), "kind", "irregular")
-    if sea_kind != "irregular":
-        raise InputError(
-            "sea_state.kind",
-            sea_kind,
-            "a sweep needs an irregular sea state (each state sets its Hs and period)",
-        )
-    if getattr(cfg, "wear", None) is None:
-        raise InputError("wear", None, "a sweep needs a [wear] table (the seal's wear and life)")
+    model = check_sweepable(loaded)
     diagram = diagram_for_case(cfg.long_term, loaded.resolve, scatter)
     check_cost(loaded.kind, cfg, runs=diagram.size, concurrent=workers, force=force, swept=True)
     if workers > 1 or scheduler is not None:
