@@ -35,8 +35,8 @@ from wearlife.cases.wec import (
     sea_state_for,
     simulate_sea_state,
 )
-from wearlife.cases.wec_settings import N_OMEGA
 from wearlife.config import parse_case
+from wearlife.config.wec_settings import N_OMEGA
 from wearlife.control.hydraulic_linearisation import linearise, pressure_gain
 from wearlife.waves.scatter import SeaState
 from wearlife.waves.sea import input_density

@@ -157,6 +157,16 @@ def layer_violations(edges: list[Import]) -> list[str]:
     return bad
 
 
+def case_module_imports(edges: list[Import]) -> list[str]:
+    """Imports of one case module by another (the registry in ``cases/__init__`` excepted)."""
+    prefix = f"{ROOT}.cases."
+    return [
+        f"{e.module}:{e.line} imports {e.target}"
+        for e in edges
+        if e.module.startswith(prefix) and e.target.startswith(prefix) and e.module != e.target
+    ]
+
+
 def package_cycles(edges: list[Import]) -> list[list[str]]:
     """Cycles of the package graph (each once, as a path that returns to its start)."""
     graph: dict[str, set[str]] = defaultdict(set)
@@ -211,6 +221,16 @@ def test_imports_point_down_the_layers(graph):
 
 def test_no_package_cycles(graph):
     assert package_cycles(graph) == []
+
+
+def test_no_case_module_imports_another(graph):
+    """Shared builders of the case runners sit in the layers below ``cases/``."""
+    assert case_module_imports(graph) == []
+
+
+def test_a_case_module_importing_another_fails_the_check(tmp_path, graph):
+    edges = import_graph(_tree_with(tmp_path, {"cases/_probe.py": "from .wec import run\n"}))
+    assert case_module_imports(edges) == ["wearlife.cases._probe:1 imports wearlife.cases.wec"]
 
 
 def test_physics_imports_no_plots_schemas_or_cli(graph):

@@ -21,12 +21,11 @@ from dataclasses import dataclass, replace
 import numpy as np
 import xarray as xr
 
-from wearlife.cases.wec_bodies import pto_component
-from wearlife.cases.wec_settings import StateControl, state_controls
 from wearlife.config import LoadedCase
 from wearlife.config.record import AnalysisSection
 from wearlife.config.wec import KIND, WecCase, pto_from_config, swept_sea_state
 from wearlife.config.wec_linear import SeaStateSection
+from wearlife.config.wec_settings import StateControl, state_controls
 from wearlife.constants import RHO_SEAWATER
 from wearlife.dynamics.end_stops import EndStops
 from wearlife.errors import SimulationError
@@ -50,6 +49,7 @@ from wearlife.waves.sea import ramp_factor, sea_of
 from wearlife.waves.synthesis import WaveComponents, warn_if_repeating
 from wearlife.wear.cycles import select_window
 from wearlife.wec.body import Body
+from wearlife.wec.component import pto_component
 from wearlife.wec.forces import QuadraticDrag
 from wearlife.wec.hydraulic_pto import HydraulicPTO, accumulator_check
 from wearlife.wec.large_motion import (
@@ -161,7 +161,7 @@ def model_from_config(cfg: WecCase, sea_cfg: SeaStateSection | None = None) -> W
     """Sea, hydrodynamics, buoy, excitation, PTO and latch of ``cfg`` for the sea ``sea_cfg``.
 
     ``sea_cfg`` defaults to the case's own ``[sea_state]``. The PTO and latch are those of
-    the case's ``[control]`` in that sea (:func:`wearlife.cases.wec_settings.state_controls`).
+    the case's ``[control]`` in that sea (:func:`wearlife.config.wec_settings.state_controls`).
     """
     sea_cfg = cfg.sea_state if sea_cfg is None else sea_cfg
     sea, _ = sea_of(sea_cfg)

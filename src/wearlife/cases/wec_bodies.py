@@ -57,6 +57,7 @@ from wearlife.tribology.seal_friction import mean_sealed_pressure
 from wearlife.waves.scatter import SeaState
 from wearlife.waves.sea import ramp_factor, sea_of
 from wearlife.waves.synthesis import WaveComponents, warn_if_repeating
+from wearlife.wec.component import pto_component
 from wearlife.wec.end_stops import EndStopsComponent
 from wearlife.wec.forces import LinearPTO
 from wearlife.wec.hydraulic_pto import HydraulicPTO, accumulator_check
@@ -175,19 +176,6 @@ def machine_components(cfg: WecBodiesCase) -> tuple:
     if stops is None:
         return (component,)
     return (component, EndStopsComponent(stops=stops, dof=dof, other=other))
-
-
-def pto_component(components: tuple) -> Any:
-    """The first component with an ``absorbed_power`` output (the PTO the case reports on)."""
-    for c in components:
-        if any("absorbed_power" in o.tags for o in c.outputs):
-            return c
-    raise InputError(
-        "components",
-        [c.name for c in components],
-        "needs a PTO: a component with an absorbed power (linear_pto, hydraulic_pto, "
-        "linear_generator)",
-    )
 
 
 @functools.lru_cache(maxsize=4)

@@ -15,7 +15,6 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from wearlife.cases.wec_bodies import pto_component
 from wearlife.config import LoadedCase
 from wearlife.config.record import AnalysisSection
 from wearlife.config.wec_linear import KIND, PAPER_HALF_STROKE, WecLinearCase
@@ -29,6 +28,7 @@ from wearlife.waves.analysis import record_spectrum, spectral_peak
 from wearlife.waves.sea import input_density, ramp_factor, sea_of
 from wearlife.waves.synthesis import WaveComponents, warn_if_repeating
 from wearlife.wec.body import Body
+from wearlife.wec.component import pto_component
 from wearlife.wec.forces import LinearPTO
 from wearlife.wec.large_motion import (
     end_stop_summary,

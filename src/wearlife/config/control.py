@@ -7,7 +7,7 @@ case's own ``[sea_state]``, :mod:`wearlife.control.latching_hold`) or ``"table"`
 (Hs, Tp) (:mod:`wearlife.control.settings_table`); ``[control.stroke_limit]`` raises the
 generator damping of a state until a frequency-domain estimate of the heave stroke stays within
 ``margin`` of the half-stroke (:mod:`wearlife.control.hydraulic_linearisation`). The rules are
-applied by :mod:`wearlife.cases.wec_settings`; docs/control.md describes them.
+applied by :mod:`wearlife.config.wec_settings`; docs/control.md describes them.
 """
 
 from __future__ import annotations

@@ -28,8 +28,8 @@ import numpy as np
 from scipy import stats
 
 from wearlife.cases.wec import sea_state_for
-from wearlife.cases.wec_settings import N_OMEGA, state_controls
 from wearlife.config.wec import KIND, pto_from_config
+from wearlife.config.wec_settings import N_OMEGA, state_controls
 from wearlife.constants import RHO_SEAWATER, SECONDS_PER_HOUR
 from wearlife.control.hydraulic_linearisation import Linearisation, linearise
 from wearlife.errors import InputError

@@ -40,6 +40,8 @@ from typing import Any, Protocol
 
 import numpy as np
 
+from wearlife.errors import InputError
+
 POWER_ROLES = ("input", "useful", "loss", "internal")
 ROLES = (*POWER_ROLES, "stored", "signal")
 
@@ -122,3 +124,16 @@ def parameter_array(source: object, fields: Sequence[str | tuple[str, Callable]]
     for f in fields:
         values.append(f[1](source) if isinstance(f, tuple) else attrgetter(f)(source))
     return np.array(values, dtype=float)
+
+
+def pto_component(components: tuple) -> Component:
+    """The first component with an ``absorbed_power`` output (the PTO the case reports on)."""
+    for c in components:
+        if any("absorbed_power" in o.tags for o in c.outputs):
+            return c
+    raise InputError(
+        "components",
+        [c.name for c in components],
+        "needs a PTO: a component with an absorbed power (linear_pto, hydraulic_pto, "
+        "linear_generator)",
+    )
