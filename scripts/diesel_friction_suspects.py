@@ -91,6 +91,11 @@ def _net_load(r: CycleResult, engine: DieselEngine) -> CycleResult:
     return with_friction_model(dataclasses.replace(r, normal_load=net), engine, "thesis")
 
 
+def _physical(data: dict) -> None:
+    _turbocharged(data)
+    _diametral(data)
+
+
 def _load_sharing(r: CycleResult, engine: DieselEngine) -> CycleResult:
     return with_friction_model(r, engine, "load_sharing")
 
@@ -114,7 +119,9 @@ def groove_filled(
     dP_g/dt = R T / V_g * m_dot(P_s -> P_g), m_dot by the thesis's orifice law (eqs. 3.15-3.29)
     through ``area``, from the source P_s the ring's groove position selects (P1 seated on the
     bottom flank, P2 on the top flank, linear in between, as :mod:`wearlife.engine.ring_dynamics`
-    takes the behind pressure itself). Marched three cycles from P_s, explicit substeps.
+    takes the behind pressure itself). Marched three cycles from P_s in explicit substeps that
+    stop at P_s where a step would cross it (the orifice law's flow, ~ sqrt(P_s - P_g), would
+    otherwise chatter about it).
     """
     share = motion.position / clearance
     source = (1.0 - share) * p1 + share * p2
@@ -129,7 +136,9 @@ def groove_filled(
             s0, s1 = source[i], source[(i + 1) % n]
             for j in range(FILL_SUBSTEPS):
                 s = s0 + (s1 - s0) * (j + 0.5) / FILL_SUBSTEPS
-                pg += h * k * orifice_flow(s, pg, temperature, temperature, area, cd, gamma, r_gas)
+                dp = h * k * orifice_flow(s, pg, temperature, temperature, area, cd, gamma, r_gas)
+                # no overshoot: a wide passage equalises within the substep
+                pg = s if (s - pg) * (s - pg - dp) < 0.0 else pg + dp
     return out
 
 
@@ -168,6 +177,13 @@ SUSPECTS: tuple[Suspect, ...] = (
     Suspect("net_load", "f_b on the load the face gas pressure leaves", cycle=_net_load),
     Suspect("load_sharing", "f_b on the Greenwood-Tripp asperity load", cycle=_load_sharing),
     Suspect("groove_fill", "groove back filled through the land clearance", patch=_groove_patch),
+    Suspect(
+        "together",
+        "turbocharged, diametral, net load and groove filling together",
+        case=_physical,
+        cycle=_net_load,
+        patch=_groove_patch,
+    ),
 )
 
 
@@ -176,8 +192,9 @@ def _steps(values: list[float]) -> list[float]:
 
 
 def _shape(r: CycleResult) -> dict[str, float]:
-    """Peak, IMEP and shape of one trace [Pa, N]: compression at -30 deg, expansion at +60 deg
-    from firing TDC, and the sliding-weighted mean radial load behind the ring."""
+    """Peak, IMEP and shape of one trace [Pa, N]: compression at -30 deg, expansion at +60 and
+    +90 deg from firing TDC, the sliding-weighted mean radial ring load and the peak
+    inter-ring pressure P2."""
     tdc = 2.0 * math.pi
     p = r.cylinder_pressure
     at = {d: float(np.interp(tdc + math.radians(d), r.crank_angle, p)) for d in (-30.0, 60.0, 90.0)}
@@ -189,6 +206,7 @@ def _shape(r: CycleResult) -> dict[str, float]:
         "p_60": at[60.0],
         "p_90": at[90.0],
         "load": float(np.sum(r.normal_load * w) / np.sum(w)),
+        "p2_peak": float(np.max(r.inter_ring_pressure)),
     }
 
 
@@ -259,6 +277,7 @@ def numbers(path: Path = CASE) -> dict[str, dict]:
                 put(f"{base}.p60_{n}", sh["p_60"] / 1e6, ".2f")
                 put(f"{base}.p90_{n}", sh["p_90"] / 1e6, ".2f")
                 put(f"{base}.load{n}", sh["load"] / 1e3, ".2f")
+                put(f"{base}.p2_{n}", sh["p2_peak"] / 1e6, ".2f")
         for i, r in enumerate(row["steps"]):
             put(f"{base}.step{i + 1}", r, ".2f")
         put(f"{base}.overall", row["power"][0] / row["power"][-1], ".2f")
@@ -275,15 +294,15 @@ def main() -> None:
     speeds = table["case"]["speeds"]
     need = needed(speeds)
     print("gamma ratio each speed step needs: " + " / ".join(f"{n:.2f}" for n in need) + "\n")
-    print("Traces (MPa; load: sliding-weighted mean radial ring load, kN)")
-    print("| trace | rpm | peak | IMEP | -30 deg | +60 deg | +90 deg | ring load |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("Traces (MPa; load: sliding-weighted mean radial ring load, kN; P2: its peak, MPa)")
+    print("| trace | rpm | peak | IMEP | -30 deg | +60 deg | +90 deg | ring load | P2 |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for key in ("case", "turbo"):
         for n, sh in zip(speeds, table[key]["shape"], strict=True):
             print(
                 f"| {key} | {n} | {sh['peak'] / 1e6:.2f} | {sh['imep'] / 1e6:.3f} | "
                 f"{sh['p_m30'] / 1e6:.2f} | {sh['p_60'] / 1e6:.2f} | {sh['p_90'] / 1e6:.2f} | "
-                f"{sh['load'] / 1e3:.2f} |"
+                f"{sh['load'] / 1e3:.2f} | {sh['p2_peak'] / 1e6:.2f} |"
             )
     head = " | ".join(f"P {n} [W]" for n in speeds)
     rates = " | ".join(f"c {n} [nm/h]" for n in speeds)

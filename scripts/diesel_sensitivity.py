@@ -3,9 +3,12 @@
 Runs the Diesel case (default: the bundled one) and each variant of
 :data:`wearlife.sweep.diesel_sensitivity.VARIANTS`, and prints a markdown table of the worn
 width [um] and life [h] at every speed with the factor to the case's worn width, then the
-largest factor. ``--law thesis`` runs the same table with the thesis's wear law. Usage::
+largest factor. ``--law thesis`` runs the same table with the thesis's wear law,
+``--no-feedback`` on the new face (no worn-profile feedback), ``--only TEXT`` only the
+variants whose name contains TEXT. Usage::
 
-    python scripts/diesel_sensitivity.py [case.toml] [--law continuous|thesis]
+    python scripts/diesel_sensitivity.py [case.toml] [--law continuous|thesis] [--no-feedback]
+        [--only TEXT]
 """
 
 from __future__ import annotations
@@ -16,7 +19,7 @@ import tomllib
 from pathlib import Path
 
 from wearlife.config import parse_case
-from wearlife.sweep.diesel_sensitivity import sensitivity
+from wearlife.sweep.diesel_sensitivity import VARIANTS, sensitivity
 
 CASE = Path(__file__).resolve().parents[1] / "examples" / "diesel_12l.toml"
 
@@ -31,17 +34,24 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("case", nargs="?", default=str(CASE))
     parser.add_argument("--law", choices=("continuous", "thesis"), default=None)
+    parser.add_argument("--no-feedback", action="store_true", help="new face only")
+    parser.add_argument("--only", default="", help="variants whose name contains this")
     args = parser.parse_args()
     path = Path(args.case)
     data = tomllib.loads(path.read_text(encoding="utf-8"))
     if args.law is not None:
         data.setdefault("wear", {})["wear_law"] = args.law
+    if args.no_feedback:
+        data.setdefault("wear", {})["feedback"] = False
     loaded = parse_case(data, path)
     start = time.perf_counter()
-    out = sensitivity(loaded, data=data)
+    variants = tuple(v for v in VARIANTS if args.only in v.name)
+    out = sensitivity(loaded, variants, data=data)
     speeds = list(out["case"])
     hours = loaded.config.wear.hours
-    print(f"wear law {loaded.config.wear.wear_law}; cells: worn width after {hours:g} h [um]")
+    fed = "with" if loaded.config.wear.feedback else "without"
+    law = loaded.config.wear.wear_law
+    print(f"wear law {law}, {fed} feedback; cells: worn width after {hours:g} h [um]")
     print("(factor to the case) / life to the limit [h]\n")
     print("| variant | " + " | ".join(f"{s} rpm" for s in speeds) + " |")
     print("|---|" + "---|" * len(speeds))

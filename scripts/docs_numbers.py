@@ -14,9 +14,11 @@ this script and commit the rewritten docs with ``docs/numbers.json``.
 Groups: ``runs`` (the bundled cases run once each), ``seeds`` (the published WEC case over ten
 random-phase seeds: Yang, Hals & Moan Table 1 statistics), ``long_term`` (the bundled
 long-term examples: sweeps and the probabilistic life), ``control`` (docs/control.md:
-``scripts/control_per_state.py``, about 40 s), ``study`` (docs/study.md: ``wearlife study``
-of the bundled study, its resume and a sweep check of its best design; about 5 CPU-minutes,
-10-16 min of wall time on a loaded two-core machine; it quotes CPU times, not wall times).
+``scripts/control_per_state.py``, about 40 s), ``diesel`` (docs/diesel.md section 3.3:
+``scripts/diesel_friction_suspects.py``, the Diesel cycles of eight variants, about
+1 min), ``study`` (docs/study.md: ``wearlife study`` of the bundled study, its resume and a
+sweep check of its best design; about 5 CPU-minutes, 10-16 min of wall time on a loaded
+two-core machine; it quotes CPU times, not wall times).
 """
 
 from __future__ import annotations
@@ -218,6 +220,16 @@ def group_long_term(workers: int = 2) -> dict[str, dict[str, Any]]:
         out["lb.mean_sliding_speed"] = _entry(linear["mean_sliding_speed"], ".3f")
         out["lb.operating_probability"] = _entry(linear["operating_probability"], ".3f")
     return out
+
+
+def group_diesel() -> dict[str, dict[str, Any]]:
+    """docs/diesel.md, section 3.3: the numbers of ``scripts/diesel_friction_suspects.py``."""
+    path = ROOT / "scripts" / "diesel_friction_suspects.py"
+    spec = importlib.util.spec_from_file_location("diesel_friction_suspects", path)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module  # its dataclass resolves annotations through it
+    spec.loader.exec_module(module)
+    return module.numbers()
 
 
 def group_control() -> dict[str, dict[str, Any]]:
@@ -431,6 +443,7 @@ GROUPS: dict[str, Callable[[], dict[str, dict[str, Any]]]] = {
     "seeds": group_seeds,
     "long_term": group_long_term,
     "control": group_control,
+    "diesel": group_diesel,
     "study": group_study,
 }
 
