@@ -269,7 +269,7 @@ def numbers(path: Path = CASE) -> dict[str, dict]:
         base = f"diesel.suspect.{key}"
         for n, p, c, sh in zip(row["speeds"], row["power"], row["rate"], row["shape"], strict=True):
             put(f"{base}.p{n}", p, ".3g")
-            put(f"{base}.rate{n}", c * 1e9, ".1f")
+            put(f"{base}.rate{n}", c * 1e9, ".3g")
             if key in ("case", "turbo"):
                 put(f"{base}.peak{n}", sh["peak"] / 1e6, ".2f")
                 put(f"{base}.imep{n}", sh["imep"] / 1e6, ".3f")
