@@ -229,7 +229,36 @@ def group_diesel() -> dict[str, dict[str, Any]]:
     module = importlib.util.module_from_spec(spec)
     sys.modules[spec.name] = module  # its dataclass resolves annotations through it
     spec.loader.exec_module(module)
-    return module.numbers()
+    out = module.numbers()
+    out.update(_diesel_new_face_sensitivity())
+    return out
+
+
+#: Sensitivity variants whose 500 h worn width moves by more than 3x with feedback, and their keys.
+DIESEL_STEEP = {
+    "film temperature w 0.5 to the 210 degC groove": "hot_film",
+    "mass-conserving film, 1 um oil supply": "supply_1um",
+    "mass-conserving film, 0.5 um oil supply": "supply_05um",
+}
+
+
+def _diesel_new_face_sensitivity() -> dict[str, dict[str, Any]]:
+    """``diesel.new_face.<variant>.r<rpm>``: worn-width factor to the case on the new face."""
+    import tomllib
+
+    from wearlife.config import parse_case
+    from wearlife.sweep.diesel_sensitivity import VARIANTS, sensitivity
+
+    path = EXAMPLES / "diesel_12l.toml"
+    data = tomllib.loads(path.read_text(encoding="utf-8"))
+    data["wear"]["feedback"] = False
+    variants = tuple(v for v in VARIANTS if v.name in DIESEL_STEEP)
+    table = sensitivity(parse_case(data, path), variants, data=data)["variants"]
+    return {
+        f"diesel.new_face.{DIESEL_STEEP[name]}.r{rpm}": _entry(row["width_ratio"], ".3g")
+        for name, rows in table.items()
+        for rpm, row in rows.items()
+    }
 
 
 def group_control() -> dict[str, dict[str, Any]]:
