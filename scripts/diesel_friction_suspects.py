@@ -8,7 +8,9 @@ feedback) and each suspect of the review changed to its physically defensible al
 this prints the four wear powers P (the metal-contact friction work of the continuous law),
 the three step ratios, whether every step falls, and the per-speed steady rates; first the
 cylinder-pressure traces against Table 3 (peak, IMEP) and their shape (compression and
-expansion pressures, the gas load behind the ring). Usage::
+expansion pressures, the gas load behind the ring), and last the change of the liner
+temperature at each later speed that would level the per-speed rate (:func:`liner_offsets`).
+Usage::
 
     python scripts/diesel_friction_suspects.py [case.toml]
 
@@ -29,6 +31,7 @@ from pathlib import Path
 from unittest import mock
 
 import numpy as np
+from scipy.optimize import brentq
 
 import wearlife.engine.cycle as cycle_module
 from wearlife.cases.diesel import simulate
@@ -248,6 +251,39 @@ def evaluate(data: dict, path: Path) -> dict[str, dict]:
     return out
 
 
+def _power_at(data: dict, path: Path, index: int, offset: float) -> float:
+    """Metal-contact wear power [W] at the ``index``-th speed alone, liner ``offset`` [K]."""
+    one = copy.deepcopy(data)
+    one["engine"]["speeds_rpm"] = [data["engine"]["speeds_rpm"][index]]
+    for key in ("peak_pressure", "imep"):
+        one["pressure"][key] = [data["pressure"][key][index]]
+    if "power" in one.get("reference", {}):
+        one["reference"]["power"] = [data["reference"]["power"][index]]
+    one["temperatures"]["liner"] = [t + offset for t in data["temperatures"]["liner"]]
+    loaded = parse_case(one, path)
+    engine, _, (r,) = simulate(loaded)
+    lam_h = loaded.config.lubrication.lambda_hydrodynamic
+    cycle = with_friction_model(r, engine, "thesis")
+    return wear_integrals(cycle, wear_law="continuous", lambda_hydrodynamic=lam_h).mean_wear_power
+
+
+def liner_offsets(data: dict, path: Path, power: list[float]) -> list[float]:
+    """Liner-temperature change at each later speed that levels the per-speed rate [K].
+
+    The thesis gives one set of liner temperatures for every speed (Table 1). For each speed
+    after the first this finds the uniform change of the liner temperatures there at which
+    the per-speed steady rate equals the first speed's, gamma_i P_i = gamma_1 P_1 (root of
+    the wear power in the change, bracket -40..+40 K): what a speed dependence of the liner
+    temperature would have to be for the rate merely not to rise.
+    """
+    speeds = [round(n) for n in data["engine"]["speeds_rpm"]]
+    target = [TABLE4[speeds[0]].gamma * power[0] / TABLE4[n].gamma for n in speeds]
+    return [
+        brentq(lambda dt, i=i: _power_at(data, path, i, dt) - target[i], -40.0, 40.0, xtol=0.05)
+        for i in range(1, len(speeds))
+    ]
+
+
 def needed(speeds: list[int]) -> list[float]:
     """gamma_{i+1}/gamma_i: the ratio each step's work must exceed."""
     return _steps([1.0 / TABLE4[n].gamma for n in speeds])
@@ -283,6 +319,10 @@ def numbers(path: Path = CASE) -> dict[str, dict]:
         put(f"{base}.overall", row["power"][0] / row["power"][-1], ".2f")
         falls = all(a > b for a, b in zip(row["steps"], needed(row["speeds"]), strict=True))
         out[f"{base}.falls"] = {"value": float(falls), "text": "yes" if falls else "no"}
+    case = table["case"]
+    offsets = liner_offsets(_load(path), path, case["power"])
+    for n, dt in zip(case["speeds"][1:], offsets, strict=True):
+        put(f"diesel.liner_offset.r{n}", dt, ".1f")
     return out
 
 
@@ -320,6 +360,12 @@ def main() -> None:
             + " |",
             flush=True,
         )
+    data = _load(path)
+    offsets = liner_offsets(data, path, table["case"]["power"])
+    print(
+        f"\nliner temperature change that levels the per-speed rate with {speeds[0]} rpm [K]: "
+        + " / ".join(f"{n} rpm {dt:+.1f}" for n, dt in zip(speeds[1:], offsets, strict=True))
+    )
 
 
 if __name__ == "__main__":
