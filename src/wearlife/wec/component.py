@@ -28,7 +28,13 @@ Roles of outputs in the energy budget (:meth:`wearlife.wec.model.WecResult.energ
 Outputs also carry **tags** (:data:`TAGS`), what an output *is* independently of the
 component that writes it, so that the wear, the plots and the checks find the seal's normal
 force or a PTO's absorbed power by tag rather than by component and output name
-(:meth:`wearlife.wec.model.WecResult.tagged`).
+(:meth:`wearlife.wec.model.WecResult.tagged`). States carry tags too (an accumulator's gas
+volume).
+
+Each component class also declares its **cost** (:class:`StepCost`, a class attribute
+``cost``): what it adds to one integrator step of the machine and to each output sample, so
+that the cost guard (:func:`wearlife.config.guards.estimate_cost`) sums it over the machine a
+case file describes before anything is built.
 """
 
 from __future__ import annotations
@@ -36,7 +42,7 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from operator import attrgetter
-from typing import Any, Protocol
+from typing import Any, ClassVar, Protocol
 
 import numpy as np
 
@@ -58,17 +64,28 @@ TAGS = {
     "accumulator_pressure": "gas pressure of an accumulator [Pa]",
     "oil_volume": "oil held by a closed hydraulic circuit, conserved [m3]",
     "contact_force": "end-stop contact force [N]",
+    "accumulator_gas_volume": "gas volume of an accumulator [m3]",
 }
+
+
+def _check_tags(name: str, tags: tuple[str, ...]) -> None:
+    unknown = [t for t in tags if t not in TAGS]
+    if unknown:
+        raise ValueError(f"{name!r}: unknown tag(s) {unknown}; see TAGS")
 
 
 @dataclass(frozen=True)
 class State:
-    """A component state: name, typical magnitude (Newton weight), units, positivity."""
+    """A component state: name, typical magnitude (Newton weight), units, positivity, tags."""
 
     name: str
     scale: float
     units: str
     positive: bool = False
+    tags: tuple[str, ...] = ()
+
+    def __post_init__(self) -> None:
+        _check_tags(f"state {self.name}", self.tags)
 
 
 @dataclass(frozen=True)
@@ -82,15 +99,46 @@ class Output:
     tags: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
-        unknown = [t for t in self.tags if t not in TAGS]
-        if unknown:
-            raise ValueError(f"output {self.name!r}: unknown tag(s) {unknown}; see TAGS")
+        _check_tags(f"output {self.name}", self.tags)
+
+
+@dataclass(frozen=True)
+class StepCost:
+    """What a component adds to a run of its machine, for the cost guard.
+
+    Attributes
+    ----------
+    step : float
+        Its share of one integrator step, in units of the step of one body (its DOFs, its
+        radiation states and the solver's work on them): 0 for a state-free force (a few
+        operations in a right-hand side that costs about a microsecond), about 3 for a
+        hydraulic circuit, whose seven stiff states (valves, chamber compressibility) make
+        the Newton iteration refresh its Jacobian often (measured figures:
+        :data:`wearlife.config.guards.SECONDS_PER_BODY_STEP`).
+    columns : int
+        float64 columns it keeps per output sample (see :func:`step_cost`).
+    """
+
+    step: float
+    columns: int
+
+
+def step_cost(outputs: Sequence[Output], n_states: int = 0, step: float = 0.0) -> StepCost:
+    """The :class:`StepCost` of a component with ``outputs`` and ``n_states`` states.
+
+    A run keeps, per output sample, each output, each state and the energy integral of each
+    power output (roles :data:`POWER_ROLES`): that many columns.
+    """
+    powers = sum(o.role in POWER_ROLES for o in outputs)
+    return StepCost(step=step, columns=len(outputs) + n_states + powers)
 
 
 class Component(Protocol):
     """The interface every component class provides (see the module docstring)."""
 
     name: str
+    #: what it adds to a step and to an output sample (see :class:`StepCost`)
+    cost: ClassVar[StepCost]
 
     @property
     def states(self) -> tuple[State, ...]:

@@ -27,7 +27,7 @@ import numpy as np
 from numba import njit
 
 from wearlife.dynamics.end_stops import EndStops, count_contacts, end_stop_force
-from wearlife.wec.component import Output, State
+from wearlife.wec.component import Output, State, step_cost
 from wearlife.wec.mount import Mounted, mount_force, mount_motion
 
 #: the default stops engage this far before the ends of the stroke [m], so that the
@@ -75,6 +75,7 @@ class EndStopsComponent(Mounted):
         Output("end_stop", "J", "stored"),
     )
     kernel = staticmethod(end_stops_kernel)
+    cost = step_cost(outputs)
 
     @property
     def states(self) -> tuple[State, ...]:

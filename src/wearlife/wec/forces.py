@@ -23,7 +23,7 @@ import numpy as np
 from numba import njit
 
 from wearlife.errors import check_nonnegative
-from wearlife.wec.component import Output, State
+from wearlife.wec.component import Output, State, step_cost
 from wearlife.wec.mount import Mounted, mount_force, mount_motion
 
 
@@ -110,6 +110,7 @@ class LinearPTO(_MountedForce):
         Output("spring", "J", "stored"),
     )
     kernel = staticmethod(linear_pto_kernel)
+    cost = step_cost(outputs)
 
     coefficients = ("damping", "stiffness")
 
@@ -126,6 +127,7 @@ class QuadraticDrag(_MountedForce):
 
     outputs = (Output("force", "N"), Output("viscous_drag", "W", "loss"))
     kernel = staticmethod(quadratic_drag_kernel)
+    cost = step_cost(outputs)
 
     coefficients = ("coefficient",)
 
@@ -142,5 +144,6 @@ class MooringSpring(_MountedForce):
 
     outputs = (Output("force", "N"), Output("mooring", "J", "stored"))
     kernel = staticmethod(mooring_spring_kernel)
+    cost = step_cost(outputs)
 
     coefficients = ("stiffness",)

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import warnings
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 from numba import njit
@@ -35,7 +36,7 @@ from wearlife.hydraulics.check_valve import VALVE_MODELS, check_valve_flow
 from wearlife.hydraulics.motor import motor_leakage, motor_loss_torque
 from wearlife.hydraulics.pto import PTO
 from wearlife.tribology.seal_friction import seal_friction_force, seal_normal_force
-from wearlife.wec.component import Output, State, parameter_array
+from wearlife.wec.component import Output, State, StepCost, parameter_array, step_cost
 from wearlife.wec.mount import Mounted, mount_force, mount_motion
 
 #: parameter array of the kernel after its mount, in order (dotted attributes of
@@ -82,6 +83,11 @@ PARAMETERS = (
     "pto.seal.static_sharpness",
     "pto.seal.velocity_regularisation",
 )
+
+#: states of the circuit (:attr:`HydraulicPTO.states`)
+N_STATES = 7
+#: a hydraulic circuit's share of an integrator step, in body steps (:class:`StepCost`)
+HYDRAULIC_STEP = 3.0
 
 OUTPUTS = (
     Output("pressure_a", "Pa", tags=("chamber_pressure",)),
@@ -256,6 +262,10 @@ class HydraulicPTO(Mounted):
     pto: PTO
     name: str = "pto"
 
+    #: seven stiff states; a step about three times a body's (the hydraulic RM3 against the
+    #: linear one, :data:`wearlife.config.guards.SECONDS_PER_BODY_STEP`)
+    cost: ClassVar[StepCost] = step_cost(OUTPUTS, n_states=N_STATES, step=HYDRAULIC_STEP)
+
     def __post_init__(self) -> None:
         if self.pto.low_pressure.gamma != self.pto.high_pressure.gamma:
             raise InputError(
@@ -268,11 +278,12 @@ class HydraulicPTO(Mounted):
     def states(self) -> tuple[State, ...]:
         """U_A, U_B, Vg_H, Vg_L, omega_m, theta, omega_g with their scales."""
         d = self.pto.cylinder.dead_volume
+        gas = ("accumulator_gas_volume",)  # the high-pressure one first (accumulator_check)
         return (
             State("U_A", d, "m3", True),
             State("U_B", d, "m3", True),
-            State("Vg_H", self.pto.high_pressure.gas_volume, "m3", True),
-            State("Vg_L", self.pto.low_pressure.gas_volume, "m3", True),
+            State("Vg_H", self.pto.high_pressure.gas_volume, "m3", True, gas),
+            State("Vg_L", self.pto.low_pressure.gas_volume, "m3", True, gas),
             State("omega_m", 1.0, "rad/s"),
             State("theta", 1e-3, "rad"),
             State("omega_g", 1.0, "rad/s"),
@@ -326,19 +337,23 @@ class HydraulicPTO(Mounted):
 def accumulator_check(sim, pto: PTO, component: str = "pto") -> dict[str, float]:
     """Least oil held by each accumulator of a run ``sim`` (a ``WecResult``) [m³].
 
-    ``component`` is the PTO component's name in ``sim``. Warns when one ran empty (its gas
-    expanded beyond the precharge volume V0).
+    The gas volumes are the states of ``component`` (the PTO component's name in ``sim``)
+    tagged ``accumulator_gas_volume``, the high-pressure one first; the least oil is
+    V0 - max(V_gas). Warns when one ran empty (its gas expanded beyond the precharge
+    volume V0).
     """
+    names = sim.tagged("accumulator_gas_volume", component)
+    if len(names) != 2:
+        raise KeyError(f"{component!r} has {len(names)} accumulator gas volumes {names}; need 2")
     out = {}
-    for name, acc, state in (
-        ("high_pressure", pto.high_pressure, f"{component}.Vg_H"),
-        ("low_pressure", pto.low_pressure, f"{component}.Vg_L"),
+    for key, acc, state in zip(
+        ("high_pressure", "low_pressure"), (pto.high_pressure, pto.low_pressure), names, strict=True
     ):
         least = float(acc.gas_volume - np.max(sim.output(state)))
-        out[f"{name}_min_oil_volume"] = least
+        out[f"{key}_min_oil_volume"] = least
         if least < 0.0:
             warnings.warn(
-                f"pto.{name}: the accumulator ran empty (gas expanded {-least:.3g} m^3 beyond "
+                f"pto.{key}: the accumulator ran empty (gas expanded {-least:.3g} m^3 beyond "
                 "its precharge volume); raise initial_pressure or lower precharge_pressure",
                 stacklevel=2,
             )

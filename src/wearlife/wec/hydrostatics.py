@@ -32,7 +32,7 @@ from numba import njit
 from wearlife.constants import RHO_SEAWATER, G
 from wearlife.errors import check_positive
 from wearlife.hydro.nonlinear_hydrostatics import sphere_hydrostatic_correction
-from wearlife.wec.component import Output, State
+from wearlife.wec.component import Output, State, step_cost
 
 
 @njit(cache=True)
@@ -109,6 +109,7 @@ class SphereHydrostatics:
         Output("nonlinear_hydrostatic", "J", "stored"),
     )
     kernel = staticmethod(sphere_hydrostatics_kernel)
+    cost = step_cost(outputs)
 
     @property
     def states(self) -> tuple[State, ...]:

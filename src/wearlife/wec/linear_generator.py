@@ -24,7 +24,7 @@ import numpy as np
 from numba import njit
 
 from wearlife.errors import InputError, check_nonnegative, check_positive
-from wearlife.wec.component import Output, State
+from wearlife.wec.component import Output, State, step_cost
 from wearlife.wec.mount import Mounted, mount_force, mount_motion
 
 
@@ -95,6 +95,7 @@ class LinearGenerator(Mounted):
         Output("copper_loss", "W", "loss"),
     )
     kernel = staticmethod(linear_generator_kernel)
+    cost = step_cost(outputs)
 
     @property
     def states(self) -> tuple[State, ...]:

@@ -34,9 +34,14 @@ from numba import njit
 
 from wearlife.errors import InputError
 from wearlife.hydraulics.pto import PTO
-from wearlife.wec.component import Output, State
+from wearlife.wec.component import Output, State, StepCost, step_cost
+from wearlife.wec.hydraulic_pto import (
+    HYDRAULIC_STEP,
+    N_STATES,
+    HydraulicPTO,
+    hydraulic_pto_kernel,
+)
 from wearlife.wec.hydraulic_pto import OUTPUTS as CYLINDER_OUTPUTS
-from wearlife.wec.hydraulic_pto import HydraulicPTO, hydraulic_pto_kernel
 
 #: parameters of the linkage ahead of the hydraulic PTO's
 N_GEOMETRY = 7
@@ -149,6 +154,10 @@ class LinkageCylinder:
         Output("stroke_velocity", "m/s", tags=("stroke_velocity",)),
         Output("moment_arm", "m/rad"),
         Output("moment", "N m"),
+    )
+    #: the hydraulic PTO's circuit (its states and step share) and the linkage's outputs
+    cost: ClassVar[StepCost] = step_cost(
+        (*CYLINDER_OUTPUTS, *extra_outputs), n_states=N_STATES, step=HYDRAULIC_STEP
     )
 
     @property

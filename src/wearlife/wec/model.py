@@ -89,6 +89,7 @@ class Layout:
     output_roles: list[str]
     output_units: list[str]
     output_tags: list[tuple[str, ...]]
+    state_tags: list[tuple[str, ...]]
     states: dict[str, slice]
     outputs: dict[str, slice]
     params: dict[str, slice]
@@ -115,7 +116,9 @@ class WecResult:
         return self.dataset[name].values
 
     def tagged(self, tag: str, component: str | None = None) -> list[str]:
-        """Names of the outputs tagged ``tag`` (:data:`wearlife.wec.component.TAGS`).
+        """Names of the outputs and states tagged ``tag`` (:data:`wearlife.wec.component.TAGS`).
+
+        In the order the components declare them.
 
         With ``component``, only that component's (``"pto"`` -> ``"pto.normal_force"``).
         """
@@ -243,6 +246,7 @@ def layout(body: Body, components: Sequence[Component]) -> Layout:
     units = [_dof_units(o, d) for o in DOF_OUTPUTS for d in body.dofs]
     units += [UNITS[o] for o in SCALAR_OUTPUTS]
     tags: list[tuple[str, ...]] = [()] * len(units)
+    state_tags: list[tuple[str, ...]] = [()] * len(state_names)
     states = {"body": slice(0, len(state_names))}
     outputs = {"body": slice(0, len(output_names))}
     names = [c.name for c in components]
@@ -255,6 +259,7 @@ def layout(body: Body, components: Sequence[Component]) -> Layout:
         roles += [o.role for o in c.outputs]
         units += [o.units for o in c.outputs]
         tags += [o.tags for o in c.outputs]
+        state_tags += [s.tags for s in c.states]
         states[c.name] = slice(s0, len(state_names))
         outputs[c.name] = slice(o0, len(output_names))
     return Layout(
@@ -263,6 +268,7 @@ def layout(body: Body, components: Sequence[Component]) -> Layout:
         output_roles=roles,
         output_units=units,
         output_tags=tags,
+        state_tags=state_tags,
         states=states,
         outputs=outputs,
         params={},
@@ -637,7 +643,10 @@ def _dataset(
         data[name] = ("time", out_aux[:, i].copy(), attrs)
     n_body = 2 * body.n_dof
     for i, name in enumerate(lay.state_names[n_body:], start=n_body):
-        data[name] = ("time", out_y[:, i].copy(), {"role": "state"})
+        attrs = {"role": "state"}
+        if lay.state_tags[i]:
+            attrs["tags"] = ",".join(lay.state_tags[i])
+        data[name] = ("time", out_y[:, i].copy(), attrs)
     for k, name in enumerate(power_names):
         data[f"energy.{energy_name[name]}"] = ("time", out_e[:, k].copy(), {"units": "J"})
     attrs = {

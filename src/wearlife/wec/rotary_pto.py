@@ -13,7 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from wearlife.errors import check_nonnegative
-from wearlife.wec.component import Output
+from wearlife.wec.component import Output, step_cost
 from wearlife.wec.forces import LinearPTO
 
 
@@ -36,3 +36,4 @@ class RotaryPTO(LinearPTO):
         Output("pto", "W", "useful", tags=("absorbed_power",)),
         Output("spring", "J", "stored"),
     )
+    cost = step_cost(outputs)
