@@ -131,17 +131,28 @@ class ImplausibleInputWarning(UserWarning):
     """An input far outside what its quantity is in practice (likely a unit slip)."""
 
 
-#: Cost model [s per unit], whole run per integrator step, and per harmonic per sample of the
-#: random-phase synthesis. benchmarks/cost_model.py measured 2.3e-6 s of CPU per BDF2 step of
-#: the ``wec`` example and 6.5e-6 s per step of ``wec_linear`` (then RK4; now the same BDF2
-#: kernel, no slower per step than the hydraulic case); the constants are 4-6 times
-#: that, for the wall time of a shared machine (the estimate errs on the long side).
-SECONDS_PER_WEC_STEP = 1.0e-5
-SECONDS_PER_LINEAR_STEP = 4.0e-5
+#: Cost model of a WEC run, following its machine: one integrator step costs
+#: SECONDS_PER_DOF_STEP per body DOF (its motion and radiation states, the solver's Newton
+#: iteration on them) plus, per component, its declared share of a step in those units
+#: (``cost.step`` of the component class, :class:`wearlife.wec.component.StepCost`: 0 for a
+#: state-free force, 3 for a hydraulic circuit). CPU per BDF2 step of the core
+#: (``benchmarks/cost_model.py``, best of 3, 2-core machine shared at load 4.5-5.6,
+#: 2026-12-20): 0.71e-6 s (``wec_linear``, 1 DOF, linear PTO), 1.1e-6 s (``oswec_linear``,
+#: 1 DOF, rotary PTO), 2.1e-6 s (``rm3_linear`` and ``rm3_direct_drive``, 2 DOFs), 2.5e-6 s
+#: (the bundled ``wec_sphere``, 1 DOF and a hydraulic PTO), 5.6e-6 s (``rm3_hydraulic``, 2 DOFs
+#: and a hydraulic PTO: the circuit 3.5e-6 s, 3.3 DOF steps), 8.0e-6 s (``oswec_hydraulic``,
+#: 1 DOF and two hydraulic cylinders: 3.5e-6 s each). SECONDS_PER_DOF_STEP is about 2.3 times
+#: the 1.05e-6 s of a linear DOF, for the wall time of a shared machine; the estimates are
+#: then 2.2-4 times the measured CPU, on the long side, and the bundled case's 4 DOF steps are
+#: the 1e-5 s per step it was estimated at before the model followed the machine.
+SECONDS_PER_DOF_STEP = 2.5e-6
 SECONDS_PER_HARMONIC_SAMPLE = 5.0e-9
-#: Bytes per output sample of a WEC run (about 40 float64 columns kept and written) and per
-#: sample of a linear run (about 12 columns).
-BYTES_PER_WEC_SAMPLE = 40 * 8 * 3
+#: float64 columns a WEC run keeps per output sample for each body DOF (its outputs,
+#: radiation states and energies: 17-18 in the examples above), besides each component's
+#: ``cost.columns``; each column is held three times (solver output, dataset, file).
+COLUMNS_PER_DOF = 18
+BYTES_PER_COLUMN = 8 * 3
+#: Bytes per sample of a ``linear_buoy`` realisation (about 12 columns).
 BYTES_PER_LINEAR_SAMPLE = 12 * 8 * 3
 #: Cost of the ``diesel`` kind per crank-angle step: [s] per step of one cycle solution (one
 #: speed; the wear feedback solves each speed again at feedback_crown_steps + 1 worn depths)
@@ -378,12 +389,15 @@ def estimate_cost(
         steps = duration / config.solver.dt
         samples = duration / config.solver.output_dt
         synth = duration / (getattr(config.solver, "excitation_dt", None) or config.solver.dt)
-        per_step = SECONDS_PER_WEC_STEP if kind == "wec" else SECONDS_PER_LINEAR_STEP
-        per_sample = BYTES_PER_WEC_SAMPLE if kind == "wec" else BYTES_PER_LINEAR_SAMPLE
-        memory = samples * per_sample + synth * 8.0 * 4 + sea.n_harmonics * 8.0 * 8
+        dofs = machine_dofs(config)
+        parts = machine_parts(config)
+        per_step = SECONDS_PER_DOF_STEP * (dofs + sum(c.cost.step for c in parts))
+        columns = COLUMNS_PER_DOF * dofs + sum(c.cost.columns for c in parts)
+        memory = samples * columns * BYTES_PER_COLUMN + synth * 8.0 * 4 + sea.n_harmonics * 8.0 * 8
         seconds = steps * per_step + synth * sea.n_harmonics * SECONDS_PER_HARMONIC_SAMPLE
         basis = (
-            f"{steps:.3g} steps, {samples:.3g} output samples, {sea.n_harmonics} harmonics "
+            f"{steps:.3g} steps of {dofs} DOF(s) and {len(parts)} component(s), "
+            f"{samples:.3g} output samples, {sea.n_harmonics} harmonics "
             f"x {synth:.3g} excitation samples"
         )
     elif kind == "diesel":
@@ -403,6 +417,45 @@ def estimate_cost(
     else:
         return None
     return Cost(memory_bytes=memory, seconds=seconds * runs, basis=basis)
+
+
+def machine_dofs(config: BaseModel) -> int:
+    """Body DOFs of a WEC case: those of its ``[[bodies]]``, else its one buoy's heave."""
+    bodies = getattr(config, "bodies", None)
+    return 1 if not bodies else sum(len(b.dofs) for b in bodies)
+
+
+def machine_parts(config: BaseModel) -> list[type]:
+    """The component classes of the machine a WEC case file describes, before it is built.
+
+    Its ``[[components]]`` (by ``type``, :data:`wearlife.wec.registry.COMPONENTS`), and the
+    components its tables stand for: ``[pto]`` (a hydraulic PTO where it has a cylinder or
+    ``kind = "hydraulic"``, else a linear one), a ``[buoy]`` drag, ``[end_stops]`` and the
+    nonlinear hydrostatics of ``[buoy] hydrostatics = "nonlinear"``.
+    """
+    from wearlife.wec.end_stops import EndStopsComponent
+    from wearlife.wec.forces import LinearPTO, QuadraticDrag
+    from wearlife.wec.hydraulic_pto import HydraulicPTO
+    from wearlife.wec.hydrostatics import SphereHydrostatics
+    from wearlife.wec.registry import COMPONENTS
+
+    parts: list[type] = []
+    pto = getattr(config, "pto", None)
+    if pto is not None:
+        hydraulic = (
+            getattr(pto, "cylinder", None) is not None or getattr(pto, "kind", "") == "hydraulic"
+        )
+        parts.append(HydraulicPTO if hydraulic else LinearPTO)
+    buoy = getattr(config, "buoy", None)
+    if hasattr(buoy, "drag_factor"):
+        parts.append(QuadraticDrag)
+    if getattr(buoy, "hydrostatics", None) == "nonlinear":
+        parts.append(SphereHydrostatics)
+    if getattr(config, "end_stops", None) is not None:
+        parts.append(EndStopsComponent)
+    for c in getattr(config, "components", None) or ():
+        parts.append(COMPONENTS[c["type"] if isinstance(c, dict) else c.type])
+    return parts
 
 
 def machine_memory() -> float:
