@@ -8,13 +8,15 @@ seal normal force N = F_pre + k_p dp tanh(dp / delta_p) (after their eq. 10), an
 the closed circuit conserved.
 """
 
+import dataclasses
+
 import numpy as np
 import pytest
 
 from paper_pto import paper_pto
 from wearlife.wec.body import Body
 from wearlife.wec.forces import QuadraticDrag
-from wearlife.wec.hydraulic_pto import HydraulicPTO
+from wearlife.wec.hydraulic_pto import HydraulicPTO, accumulator_check
 from wearlife.wec.model import WecMachine, simulate
 
 #: a test rig: the body is not integrated when the motion is prescribed
@@ -62,3 +64,44 @@ def test_a_tag_on_two_outputs_or_none_is_not_one_output(driven):
         driven.by_tag("chamber_pressure")
     with pytest.raises(KeyError, match="0 outputs of 'drag' tagged 'pto_force'"):
         driven.by_tag("pto_force", "drag")
+
+
+def test_tagged_gas_volumes_are_the_accumulators_of_their_pressures(driven):
+    """The states tagged accumulator_gas_volume obey each accumulator's gas law.
+
+    p = p0 (V0 / V_gas)^gamma (Yang, Hals & Moan eqs. 13-15), high pressure first.
+    """
+    names = driven.tagged("accumulator_gas_volume", "pto")
+    assert names == ["pto.Vg_H", "pto.Vg_L"]
+    for name, acc, pressure in zip(
+        names,
+        (PTO.high_pressure, PTO.low_pressure),
+        driven.tagged("accumulator_pressure"),
+        strict=True,
+    ):
+        gas = driven.output(name)
+        expected = acc.precharge_pressure * (acc.gas_volume / gas) ** acc.gamma
+        assert np.ptp(gas) > 1e-6 * acc.gas_volume  # the pump moves oil through it
+        assert np.allclose(driven.output(pressure), expected, rtol=1e-12)
+
+
+def test_accumulator_check_reads_the_gas_volumes_by_tag():
+    """Least oil V0 - max(V_gas) of each accumulator, for the PTO named, with any name."""
+    machine = WecMachine(
+        body=RIG,
+        components=(HydraulicPTO(pto=PTO, name="cylinder"), QuadraticDrag(coefficient=100.0)),
+    )
+    run = simulate(machine, prescribed=(0.5, 0.6), duration=20.0, dt=0.01, output_dt=0.01)
+    least = accumulator_check(run, PTO, "cylinder")
+    high = PTO.high_pressure.gas_volume - np.max(run.output("cylinder.Vg_H"))
+    low = PTO.low_pressure.gas_volume - np.max(run.output("cylinder.Vg_L"))
+    assert least == {"high_pressure_min_oil_volume": high, "low_pressure_min_oil_volume": low}
+    assert high > 0.0 and low > 0.0  # oil left in both
+    # an accumulator whose precharge volume the gas exceeds ran empty: a warning, a negative oil
+    small = dataclasses.replace(
+        PTO, low_pressure=dataclasses.replace(PTO.low_pressure, gas_volume=0.5 * low)
+    )
+    with pytest.warns(UserWarning, match="pto.low_pressure: the accumulator ran empty"):
+        assert accumulator_check(run, small, "cylinder")["low_pressure_min_oil_volume"] < 0.0
+    with pytest.raises(KeyError, match="0 accumulator gas volumes"):
+        accumulator_check(run, PTO, "drag")
