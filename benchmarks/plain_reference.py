@@ -43,6 +43,14 @@ def pure_python(dispatcher, _memo=None):
     return clone
 
 
+def tagged_output(layout, tag: str) -> str:
+    """The name of the one output of an assembled machine's ``layout`` tagged ``tag``."""
+    names = [n for n, t in zip(layout.output_names, layout.output_tags, strict=True) if tag in t]
+    if len(names) != 1:
+        raise KeyError(f"{len(names)} outputs tagged {tag!r}: {names}; need one")
+    return names[0]
+
+
 def solve_plain(a, duration, out_dt, outputs, *, method="BDF", rtol=1e-6, atol_scale=1e-6):
     """solve_ivp on the assembled machine ``a`` (no controller); returns (time, outputs, calls).
 

@@ -27,7 +27,7 @@ import warnings
 from pathlib import Path
 
 import numpy as np
-from plain_reference import solve_plain
+from plain_reference import solve_plain, tagged_output
 from timing import best_of
 
 from wearlife.cases.wec_bodies import model_from_config
@@ -35,24 +35,25 @@ from wearlife.config import load_case
 from wearlife.wec.model import assemble, simulate
 
 CASE = Path(__file__).resolve().parents[1] / "examples" / "rm3_hydraulic.toml"
-OUTPUTS = (
+MOTION = (
     "float__Heave.position",
     "spar__Heave.position",
     "float__Heave.velocity",
     "spar__Heave.velocity",
-    "pto.normal_force",
 )
+#: the seal's normal force, found by its tag whatever the PTO is named
+SEAL = "seal_normal_force"
 
 
-def figures(t, out, window):
-    """Stroke std, mean |v_r| and mean seal normal force over ``window`` [s]."""
+def figures(t, out, window, seal):
+    """Stroke std, mean |v_r| and mean seal normal force (output ``seal``) over ``window`` [s]."""
     sel = (t >= window[0]) & (t <= window[1])
     xr = out["float__Heave.position"] - out["spar__Heave.position"]
     vr = out["float__Heave.velocity"] - out["spar__Heave.velocity"]
     return {
         "stroke_std": float(np.std(xr[sel])),
         "mean_abs_relative_velocity": float(np.mean(np.abs(vr[sel]))),
-        "normal_force_mean": float(np.mean(out["pto.normal_force"][sel])),
+        "normal_force_mean": float(np.mean(out[seal][sel])),
     }
 
 
@@ -88,10 +89,11 @@ def main() -> None:
     cpu_d = cpu
     if dur < full:
         _, cpu_d, sim = best_of(lambda: core(dur), repeat=args.repeat)
+    assembled = assemble(model.machine, duration=dur)
+    seal = tagged_output(assembled.layout, SEAL)
+    outputs = (*MOTION, seal)
     t0, c0 = time.perf_counter(), time.process_time()
-    tr, ref_out, calls = solve_plain(
-        assemble(model.machine, duration=dur), dur, solver.output_dt, OUTPUTS
-    )
+    tr, ref_out, calls = solve_plain(assembled, dur, solver.output_dt, outputs)
     ref_wall, ref_cpu = time.perf_counter() - t0, time.process_time() - c0
     print(
         f"reference_cpu_seconds {ref_cpu:.1f}  (solve_ivp BDF, rtol 1e-6, atol 1e-6 x state "
@@ -104,8 +106,10 @@ def main() -> None:
         f"vs core {cpu / full * 1e3:.3f} ms of CPU per simulated second)"
     )
     window = sea.stats_window if dur == full else (150.0, dur)
-    core_fig = figures(sim.time, {k: sim.output(k) for k in OUTPUTS}, window)
-    ref_fig = figures(tr, ref_out, window)
+    core_fig = figures(
+        sim.time, {**{k: sim.output(k) for k in MOTION}, seal: sim.by_tag(SEAL)}, window, seal
+    )
+    ref_fig = figures(tr, ref_out, window, seal)
     diffs = {k: abs(core_fig[k] - ref_fig[k]) / abs(ref_fig[k]) for k in ref_fig}
     print(f"max_rel_diff {max(diffs.values()):.2e}  (over {window[0]:g}-{window[1]:g} s)")
     for k in ref_fig:

@@ -44,7 +44,7 @@ import warnings
 from importlib.resources import as_file, files
 
 import numpy as np
-from plain_reference import pure_python
+from plain_reference import pure_python, tagged_output
 from scipy.integrate import solve_ivp
 from timing import best_of
 
@@ -184,7 +184,12 @@ def reference_run(cfg, parts, duration, *, method="BDF", rtol=1e-6, atol_scale=1
     fn = np.empty(grid.size)
     names = a.layout.output_names
     ix, iv, ifn = (
-        names.index(k) for k in (f"{a.dof}.position", f"{a.dof}.velocity", "pto.normal_force")
+        names.index(k)
+        for k in (
+            f"{a.dof}.position",
+            f"{a.dof}.velocity",
+            tagged_output(a.layout, "seal_normal_force"),
+        )
     )
     for i in range(grid.size):
         rhs(grid[i], samples[i], p, fexc, bool(is_latched[i]), dy, aux)
@@ -309,13 +314,13 @@ def main() -> None:
     ref = figures(tr, xr, vr, fnr, window)
     if dur == full:
         core_fig = figures(
-            sim.time, sim.position, sim.velocity, sim.output("pto.normal_force"), window
+            sim.time, sim.position, sim.velocity, sim.by_tag("seal_normal_force"), window
         )
         ref_full = ref_s
     else:
         core_dur_s, _, sim_d = best_of(lambda: core_run(cfg, parts, dur), repeat=3)
         core_fig = figures(
-            sim_d.time, sim_d.position, sim_d.velocity, sim_d.output("pto.normal_force"), window
+            sim_d.time, sim_d.position, sim_d.velocity, sim_d.by_tag("seal_normal_force"), window
         )
         ref_full = ref_s * full / dur
         print(

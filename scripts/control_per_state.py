@@ -86,7 +86,8 @@ def linearisation_rows() -> list[dict[str, float]]:
             pto_from_config(cfg.pto), run.model.coeffs, run.model.mass, w, input_density(sea, w)
         )
         sim = run.sim
-        dp = sim.output("pto.pressure_hp")[sel] - sim.output("pto.pressure_lp")[sel]
+        high, low = (sim.output(k)[sel] for k in sim.tagged("accumulator_pressure"))
+        dp = high - low
         x_sim, v_sim = float(np.std(sim.position[sel])), float(np.std(sim.velocity[sel]))
         rows.append(
             {

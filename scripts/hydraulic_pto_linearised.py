@@ -46,10 +46,10 @@ def rig(omega: float, amplitude: float = 0.01, dt: float = 0.005) -> None:
     sel = res.time > res.time[-1] - 4 * period
     t = res.time[sel]
     x_hat = _steady_harmonic(t, res.position[sel], omega)
-    force = _steady_harmonic(t, res.output("pto.oil_force")[sel], omega)
+    force = _steady_harmonic(t, res.by_tag("oil_force")[sel], omega)
     expected = -pto_impedance(omega) * 1j * omega * x_hat
     n = round(4 * period / dt)
-    loss = np.mean(res.output("pto.valves")[-n:] + res.output("pto.compressibility_exchange")[-n:])
+    loss = np.mean(sum(res.output(k)[-n:] for k in res.tagged("oil_flow_loss")))
     lin = 0.5 * pto_impedance(omega).real * (omega * amplitude) ** 2
     print(
         f"rig   omega={omega:3.1f}: |F|/|F_lin|-1 = {abs(force) / abs(expected) - 1:+.1e}, "

@@ -118,10 +118,10 @@ def main() -> None:
             f"{b['relative_residual']:.2e}"
         )
         if label == "two cylinders":
-            s = run.output("cylinder1.stroke")
+            s = run.by_tag("stroke", "cylinder1")
             print(
                 f"  cylinder1 stroke range [{s.min():.3f}, {s.max():.3f}] m, std {s.std():.3f} m,"
-                f" oil drift {np.ptp(run.output('cylinder1.oil_volume')):.2e} m^3"
+                f" oil drift {np.ptp(run.by_tag('oil_volume', 'cylinder1')):.2e} m^3"
             )
 
 

@@ -71,9 +71,10 @@ def periods() -> None:
             )
             r = simulate(machine, duration=duration, dt=dt, output_dt=dt)
             sel = r.time > duration - 4 * period - 0.5 * dt
+            records = (r.output(f"{DOFS[0]}.position"), r.output(f"{DOFS[1]}.position"))
             td = [
-                abs(2 * np.mean(r.output(n)[sel] * np.exp(-1j * omega * r.time[sel])))
-                for n in (f"{DOFS[0]}.position", f"{DOFS[1]}.position", "pto.relative_position")
+                abs(2 * np.mean(x[sel] * np.exp(-1j * omega * r.time[sel])))
+                for x in (*records, r.by_tag("stroke"))
             ]
             fr = frequency_response(
                 ds, np.array([omega]), ptos=[pto], masses=masses, coupling=coupling

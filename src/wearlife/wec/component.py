@@ -61,6 +61,9 @@ TAGS = {
     "seal_friction_force": "friction force of a piston seal on its bore [N]",
     "sealed_pressure": "pressure difference across a piston seal [Pa]",
     "chamber_pressure": "pressure of a cylinder chamber [Pa]",
+    "oil_force": "force of the oil on a cylinder's piston, p_A A_A - p_B A_B [N]",
+    "oil_flow_loss": "power a hydraulic circuit's oil flow dissipates: check-valve throttling "
+    "and the chambers' compressibility exchange [W]",
     "accumulator_pressure": "gas pressure of an accumulator [Pa]",
     "oil_volume": "oil held by a closed hydraulic circuit, conserved [m3]",
     "contact_force": "end-stop contact force [N]",
