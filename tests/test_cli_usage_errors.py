@@ -128,3 +128,48 @@ def test_usage_lines_name_arguments_as_typed_not_in_braces():
                 assert (shown if param.required else f"[{shown}]") in usage.split(), usage
                 seen += 1
     assert seen >= 5  # run, sweep, reliability, wear, report, hydro import/response, ...
+
+
+STUDY_CASE = str(EXAMPLES / "wec_sphere_study.toml")
+
+
+@pytest.mark.parametrize(
+    ("args", "words"),
+    [
+        (["--connect-timeout", "0"], ["error: --connect-timeout = 0.0", "> 0"]),
+        (["--worker-timeout", "-5"], ["error: --worker-timeout = -5.0", "> 0"]),
+        (["--connect-timeout", "soon"], ["'--connect-timeout'", "valid number"]),
+        (["--workers", "0"], ["error: --workers = 0", ">= 1"]),
+        (["--scheduler", "http://host:1"], ["error: --scheduler"]),
+    ],
+)
+def test_study_checks_the_sweep_options_as_sweep_does(args, words, capsys, tmp_path, monkeypatch):
+    """``study`` shares sweep's options: a bad value exits 2 with one line, before any work."""
+    monkeypatch.chdir(tmp_path)
+    for command in ("study", "sweep"):
+        case = STUDY_CASE if command == "study" else CASE
+        assert main([command, case, "-o", "OUT", *args]) == 2
+        lines = capsys.readouterr().err.strip().splitlines()
+        assert len(lines) == 1, lines
+        for word in words:
+            assert word in lines[0], lines[0]
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_study_passes_its_timeouts_to_the_run(monkeypatch, tmp_path, capsys):
+    """``--connect-timeout`` and ``--worker-timeout`` reach run_study (parsed as seconds)."""
+    from wearlife.cli import study as study_cli
+    from wearlife.errors import InputError
+
+    seen = []
+
+    def run_study(loaded, output, **kw):
+        seen.append((kw["connect_timeout"], kw["worker_timeout"]))
+        raise InputError("run", "stopped", "by the test")
+
+    monkeypatch.setattr(study_cli, "run_study", run_study)
+    args = ["study", STUDY_CASE, "-o", str(tmp_path / "out")]
+    assert main([*args, "--connect-timeout", "2.5", "--worker-timeout", "30"]) == 2
+    assert main(args) == 2
+    assert seen == [(2.5, 30.0), (10.0, 60.0)]  # given; else sweep's defaults
+    assert "by the test" in capsys.readouterr().err

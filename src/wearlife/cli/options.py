@@ -19,3 +19,22 @@ FORCE = typer.Option(
     "--force",
     help="Run a case whose estimated memory or time is beyond this machine's limits.",
 )
+
+# the options of the commands that run sea states (sweep, study): one definition, one help
+# text; sweep.run.check_sweep_options checks their values with these option names
+WORKERS = typer.Option(1, "--workers", help="Dask LocalCluster workers (1: serial), >= 1.")
+SCHEDULER = typer.Option(
+    None, "--scheduler", help="Address of a running dask scheduler (tcp://host:port)."
+)
+RESUME = typer.Option(
+    False, "--resume", help="Keep finished sea states in the output folder; compute the rest."
+)
+PROGRESS = typer.Option(True, "--progress/--no-progress", help="Show a progress bar.")
+CONNECT_TIMEOUT = typer.Option(
+    10.0, "--connect-timeout", help="Seconds to wait for the scheduler to answer [s], > 0."
+)
+WORKER_TIMEOUT = typer.Option(
+    60.0,
+    "--worker-timeout",
+    help="Seconds a run waits with no dask worker before it fails [s], > 0.",
+)

@@ -11,10 +11,9 @@ from rich.table import Table
 
 from wearlife.cli import options
 from wearlife.cli.app import app, console, print_table
-from wearlife.errors import InputError
 from wearlife.study.run import StudyOutcome, load_study, run_study
 from wearlife.study.spec import METRICS
-from wearlife.sweep.engine import check_scheduler_address
+from wearlife.sweep.run import check_sweep_options
 
 #: Display scale of a metric in the table: (factor, unit shown).
 _SHOWN = {"annual_energy": (1.0 / 3.6e9, "MWh"), "max_pressure": (1e-6, "MPa")}
@@ -74,23 +73,23 @@ def _print_best(outcome: StudyOutcome) -> None:
 @app.command()
 def study(
     case_file: Path = typer.Argument(..., metavar="CASE.toml", help="Case file with [study]."),
-    output: Path = typer.Option(..., "--output", "-o", help="Output folder of the study."),
-    workers: int = typer.Option(1, "--workers", help="Dask LocalCluster workers (1: serial)."),
-    scheduler: str | None = typer.Option(
-        None, "--scheduler", help="Address of a running dask scheduler (tcp://host:port)."
-    ),
-    resume: bool = typer.Option(
-        False, "--resume", help="Keep finished states in the output folder; compute the rest."
-    ),
-    overwrite: bool = typer.Option(False, "--overwrite", help="Replace a non-empty folder."),
-    progress: bool = typer.Option(True, "--progress/--no-progress", help="Show a progress bar."),
+    output: Path = options.OUTPUT,
+    workers: int = options.WORKERS,
+    scheduler: str | None = options.SCHEDULER,
+    resume: bool = options.RESUME,
+    overwrite: bool = options.OVERWRITE,
+    progress: bool = options.PROGRESS,
+    connect_timeout: float = options.CONNECT_TIMEOUT,
+    worker_timeout: float = options.WORKER_TIMEOUT,
     force: bool = options.FORCE,
 ) -> None:
     """Run every design of the case's [study] over its climate; write the energy-life front."""
-    if workers < 1:
-        raise InputError("--workers", workers, "must be >= 1")
-    if scheduler is not None:
-        check_scheduler_address(scheduler)
+    check_sweep_options(
+        workers=workers,
+        scheduler=scheduler,
+        connect_timeout=connect_timeout,
+        worker_timeout=worker_timeout,
+    )
     loaded = load_study(case_file)
     outcome = run_study(
         loaded,
@@ -100,6 +99,8 @@ def study(
         resume=resume,
         overwrite=overwrite,
         progress=progress,
+        connect_timeout=connect_timeout,
+        worker_timeout=worker_timeout,
         force=force,
         announce=lambda text: console.print(escape(text), highlight=False),
     )

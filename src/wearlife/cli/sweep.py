@@ -137,29 +137,19 @@ def _warn_infeasible(declared: dict, period_kind: str) -> None:
 @app.command()
 def sweep(
     case_file: Path = typer.Argument(..., metavar="CASE.toml", help="Case file (TOML)."),
-    output: Path = typer.Option(..., "--output", "-o", help="Output folder of the sweep."),
+    output: Path = options.OUTPUT,
     scatter: Path | None = typer.Option(
         None,
         "--scatter",
         help="Scatter diagram CSV; else the source in the case's long_term table.",
     ),
-    workers: int = typer.Option(1, "--workers", help="Dask LocalCluster workers (1: serial)."),
-    scheduler: str | None = typer.Option(
-        None, "--scheduler", help="Address of a running dask scheduler (tcp://host:port)."
-    ),
-    resume: bool = typer.Option(
-        False, "--resume", help="Keep finished sea states in the output folder; compute the rest."
-    ),
-    overwrite: bool = typer.Option(False, "--overwrite", help="Replace a non-empty folder."),
-    progress: bool = typer.Option(True, "--progress/--no-progress", help="Show a progress bar."),
-    connect_timeout: float = typer.Option(
-        10.0, "--connect-timeout", help="Seconds to wait for the scheduler to answer [s], > 0."
-    ),
-    worker_timeout: float = typer.Option(
-        60.0,
-        "--worker-timeout",
-        help="Seconds a sweep waits with no dask worker before it fails [s], > 0.",
-    ),
+    workers: int = options.WORKERS,
+    scheduler: str | None = options.SCHEDULER,
+    resume: bool = options.RESUME,
+    overwrite: bool = options.OVERWRITE,
+    progress: bool = options.PROGRESS,
+    connect_timeout: float = options.CONNECT_TIMEOUT,
+    worker_timeout: float = options.WORKER_TIMEOUT,
     force: bool = options.FORCE,
 ) -> None:
     """Run the case's state model in every sea state; write long-term life and plots."""
@@ -223,8 +213,8 @@ def _warn_residuals(failures: list[dict], period_kind: str) -> None:
 def reliability(
     case_file: Path = typer.Argument(..., metavar="CASE.toml", help="Case file (TOML)."),
     sweep_dir: Path = typer.Option(..., "--from", help="Folder of a finished `wearlife sweep`."),
-    output: Path = typer.Option(..., "--output", "-o", help="Output folder."),
-    overwrite: bool = typer.Option(False, "--overwrite", help="Replace a non-empty folder."),
+    output: Path = options.OUTPUT,
+    overwrite: bool = options.OVERWRITE,
 ) -> None:
     """Probabilistic life from a finished sweep: MC and FORM P(T < t), R(t), life at target R."""
     from wearlife.cli.reliability_tables import print_reliability

@@ -33,7 +33,7 @@ from wearlife.study.evaluate import DesignStates, design_metrics, sweep_designs
 from wearlife.study.front import feasible, non_dominated
 from wearlife.study.screening import SCREENED, screen_design, screening_error
 from wearlife.study.spec import METRICS, SCREENING_OF, StudySection, study_section
-from wearlife.sweep.run import check_sweepable
+from wearlife.sweep.run import check_sweep_options, check_sweepable, dask_timeouts
 from wearlife.sweep.states import SCATTER_FILE, STATES_DIR, diagram_for_case
 from wearlife.waves.scatter import ScatterDiagram, write_scatter
 
@@ -240,13 +240,23 @@ def run_study(
     resume: bool = False,
     overwrite: bool = False,
     progress: bool = True,
+    connect_timeout: float = 10.0,
+    worker_timeout: float = 60.0,
     force: bool = False,
     announce: Callable[[str], None] | None = None,
 ) -> StudyOutcome:
     """Run every design's states, compute the metrics, write the study folder.
 
-    ``announce(text)`` receives the cost estimate before any work.
+    ``workers``, ``scheduler``, ``connect_timeout`` and ``worker_timeout`` are those of
+    :func:`wearlife.sweep.run.run_sweep`. ``announce(text)`` receives the cost estimate
+    before any work.
     """
+    check_sweep_options(
+        workers=workers,
+        scheduler=scheduler,
+        connect_timeout=connect_timeout,
+        worker_timeout=worker_timeout,
+    )
     start = time.perf_counter()
     base = study.base
     everyone = [diagram_for_case(d.case.config.long_term, d.case.resolve) for d in study.designs]
@@ -282,15 +292,16 @@ def run_study(
         folder.replace_contents()
         write_scatter(output / SCATTER_FILE, diagrams[0])
         folder.record([output / SCATTER_FILE])
-        swept = sweep_designs(
-            designs,
-            diagrams,
-            output,
-            workers=workers,
-            scheduler=scheduler,
-            resume=resume,
-            progress=progress,
-        )
+        with dask_timeouts(workers > 1 or scheduler is not None, connect_timeout, worker_timeout):
+            swept = sweep_designs(
+                designs,
+                diagrams,
+                output,
+                workers=workers,
+                scheduler=scheduler,
+                resume=resume,
+                progress=progress,
+            )
         by_design = {
             d.index: design_metrics(d, diagram, s.results)
             for d, diagram, s in zip(designs, diagrams, swept, strict=True)

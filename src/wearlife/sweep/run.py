@@ -221,7 +221,7 @@ def run_sweep(
         write_scatter(folder / SCATTER_FILE, diagram)
         claimed.record([folder / SCATTER_FILE])
         lt_cfg = cfg.long_term
-        with _dask_timeouts(workers > 1 or scheduler is not None, connect_timeout, worker_timeout):
+        with dask_timeouts(workers > 1 or scheduler is not None, connect_timeout, worker_timeout):
             swept = sweep_sea_states(
                 model,
                 cfg,
@@ -316,7 +316,7 @@ def _check_same_diagram(path: Path, diagram: ScatterDiagram) -> None:
 
 
 @contextmanager
-def _dask_timeouts(parallel: bool, connect: float, workers: float) -> Iterator[None]:
+def dask_timeouts(parallel: bool, connect: float, workers: float) -> Iterator[None]:
     """Connection and no-worker timeouts of a dask sweep, as dask configuration."""
     if not parallel:
         yield
