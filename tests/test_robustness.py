@@ -69,10 +69,14 @@ def test_time_step_guard_is_the_stated_criterion(tmp_path):
 
 
 def test_residual_limits():
-    check_residuals("wec", {"energy": {"balance_residual": 0.004}})  # a converged run
-    check_residuals("wec", {"energy": {"balance_residual": None}})  # no energy absorbed
+    check_residuals({"energy": {"balance_residual": 0.004}})  # a converged run
+    check_residuals({"energy": {"balance_residual": None}})  # no energy absorbed
+    check_residuals({"motion": {"position_std": 1.0}})  # a machine without oil reports none
     with pytest.raises(SimulationError, match=r"oil_conservation\.relative_change"):
-        check_residuals("wec", {"oil_conservation": {"relative_change": 0.02}})
+        check_residuals({"oil_conservation": {"relative_change": 0.02}})
+    # whatever the kind: a two-body summary with the residual is checked as the sphere's is
+    with pytest.raises(SimulationError, match=r"^energy\.balance_residual = -0\.06: "):
+        check_residuals({"case": {"kind": "wec_bodies"}, "energy": {"balance_residual": -0.06}})
 
 
 def test_probability_sum_tolerance_is_relative_with_round_off():

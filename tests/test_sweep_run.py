@@ -35,7 +35,7 @@ def test_state_residuals_above_their_limits_are_named():
     assert state_residual_failures({"energy_residual": math.nan}) == []  # nothing to scale by
     assert state_residual_failures({}) == []  # a closed-form model reports none
     # the run's limits and the sweep's are the same numbers
-    assert {limit for _, limit, _ in RESIDUAL_LIMITS["wec"]} == {
+    assert {limit for _, limit, _ in RESIDUAL_LIMITS} == {
         ENERGY_RESIDUAL_LIMIT,
         OIL_RESIDUAL_LIMIT,
     }

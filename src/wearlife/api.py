@@ -138,7 +138,7 @@ def run(case: str | Path | LoadedCase, *, force: bool = False) -> Result:
     loaded = _loaded(case)
     check_cost(loaded.kind, loaded.config, force=force)
     raw = run_case(loaded)
-    check_residuals(loaded.kind, raw.summary)
+    check_residuals(raw.summary)
     return Result(case=loaded, raw=raw)
 
 

@@ -7,13 +7,14 @@ Newton iteration failed to close. :func:`check_residuals` runs after the case an
 anything is written, so such a run ends with a one-line error (exit 2) naming the residual,
 its value, the limit and what to change.
 
-Limits (relative, dimensionless):
+Limits (relative, dimensionless), checked wherever a summary reports the residual, whatever
+the case's kind or machine:
 
-* ``energy.balance_residual`` of ``wec``: |r| <= 0.05, r = (E_in - E_gen - sum E_loss -
-  Delta E_stored) / E_in over the statistics window (Yang, Hals & Moan, energy bookkeeping of
-  the bond graph). Converged runs give |r| < 0.01 (tests/test_wec_case.py).
-* ``oil_conservation.relative_change`` of ``wec``: <= 0.01, max |V_oil(t) / V_oil(0) - 1|;
-  converged runs give < 1e-3.
+* ``energy.balance_residual``: |r| <= 0.05, r = (E_in - E_gen - sum E_loss - Delta E_stored)
+  / E_in over the statistics window (Yang, Hals & Moan, energy bookkeeping of the bond
+  graph). Converged runs of the hydraulic sphere give |r| < 0.01 (tests/test_wec_case.py).
+* ``oil_conservation.relative_change`` (a machine with a hydraulic circuit): <= 0.01,
+  max |V_oil(t) / V_oil(0) - 1|; converged runs give < 1e-3.
 
 A non-finite residual (no absorbed energy to scale by) is not checked.
 
@@ -36,17 +37,15 @@ ENERGY_RESIDUAL_LIMIT = 0.05
 #: max |V_oil(t) / V_oil(0) - 1| above which a run is not a result
 OIL_RESIDUAL_LIMIT = 0.01
 
-#: kind -> ((summary path, limit of the absolute value, what to change), ...)
-RESIDUAL_LIMITS: dict[str, tuple[tuple[tuple[str, ...], float, str], ...]] = {
-    "wec": (
-        (
-            ("energy", "balance_residual"),
-            ENERGY_RESIDUAL_LIMIT,
-            "reduce solver.dt or solver.newton_tolerance",
-        ),
-        (("oil_conservation", "relative_change"), OIL_RESIDUAL_LIMIT, "reduce solver.dt"),
+#: (summary path, limit of the absolute value, what to change) of each residual a run reports
+RESIDUAL_LIMITS: tuple[tuple[tuple[str, ...], float, str], ...] = (
+    (
+        ("energy", "balance_residual"),
+        ENERGY_RESIDUAL_LIMIT,
+        "reduce solver.dt or solver.newton_tolerance",
     ),
-}
+    (("oil_conservation", "relative_change"), OIL_RESIDUAL_LIMIT, "reduce solver.dt"),
+)
 
 #: state-result extra -> limit of its absolute value (the residuals a state model reports)
 STATE_RESIDUAL_LIMITS: dict[str, float] = {
@@ -55,17 +54,17 @@ STATE_RESIDUAL_LIMITS: dict[str, float] = {
 }
 
 
-def check_residuals(kind: str, summary: Mapping[str, Any]) -> None:
+def check_residuals(summary: Mapping[str, Any]) -> None:
     """Raise :class:`SimulationError` when a residual of ``summary`` exceeds its limit.
 
     Parameters
     ----------
-    kind : str
-        Case kind; kinds without an entry in :data:`RESIDUAL_LIMITS` pass.
     summary : mapping
-        The case's summary as produced by the case (before it is written).
+        The case's summary as produced by the case (before it is written); the residuals of
+        :data:`RESIDUAL_LIMITS` it does not report (a machine without oil, a closed-form
+        case) are not checked.
     """
-    for path, limit, remedy in RESIDUAL_LIMITS.get(kind, ()):
+    for path, limit, remedy in RESIDUAL_LIMITS:
         value = _lookup(summary, path)
         if value is None or not math.isfinite(value):
             continue

@@ -63,7 +63,7 @@ def execute_parsed(loaded: LoadedCase, output: Path, overwrite: bool, force: boo
         with progress.reporting_to(RichReporter(err_console)):
             result = run_case(loaded)
         log.info("ran in %.2f s; writing %s", time.perf_counter() - start, output)
-        check_residuals(loaded.kind, result.summary)
+        check_residuals(result.summary)
         folder.replace_contents()
         written = folder.write(result)
         # inside the claim: a summary that cannot be printed (stdout closed) fails the command
