@@ -369,3 +369,25 @@ def test_integer_and_switch_variables_keep_their_types(tmp_path):
     for d in designs:
         assert d.case.config.sea_state.n_harmonics == d.values["sea_state.n_harmonics"]
         assert d.case.config.latching.enabled is d.values["latching.enabled"]
+
+
+def test_a_study_without_workers_fails_after_its_worker_timeout(tmp_path, capsys):
+    """``study --worker-timeout`` reaches dask as sweep's does: no worker, a clear end."""
+    import time
+
+    distributed = pytest.importorskip("dask.distributed")
+    case = tmp_path / "case.toml"
+    case.write_text(short_text(STUDY.replace("screening = true", "screening = false")))
+    out = tmp_path / "out"
+    with distributed.LocalCluster(
+        n_workers=0, processes=False, protocol="tcp", host="127.0.0.1", dashboard_address=":0"
+    ) as cluster:
+        start = time.perf_counter()
+        args = ["study", str(case), "-o", str(out), "--no-progress"]
+        args += ["--scheduler", cluster.scheduler_address, "--worker-timeout", "1"]
+        status = main(args)
+        elapsed = time.perf_counter() - start
+    err = capsys.readouterr().err
+    assert status == 2
+    assert "no worker" in err and "Traceback" not in err
+    assert elapsed < 30.0  # the 1 s timeout, not dask's default 60 s
