@@ -36,7 +36,8 @@ whole case shows, before any work:
   and period as a case file's sea state.
 
 :func:`estimate_cost` gives the memory and time a case needs from its size (time steps,
-output samples, harmonics); :func:`check_cost` refuses a case above
+output samples, harmonics) and, for a WEC case, from its machine (body DOFs and the cost each
+component class declares, :func:`machine_parts`); :func:`check_cost` refuses a case above
 :data:`MEMORY_FRACTION` of the machine's memory or :data:`TIME_LIMIT_S` of estimated run time
 unless the user passes ``--force``.
 """
@@ -135,16 +136,17 @@ class ImplausibleInputWarning(UserWarning):
 #: SECONDS_PER_DOF_STEP per body DOF (its motion and radiation states, the solver's Newton
 #: iteration on them) plus, per component, its declared share of a step in those units
 #: (``cost.step`` of the component class, :class:`wearlife.wec.component.StepCost`: 0 for a
-#: state-free force, 3 for a hydraulic circuit). CPU per BDF2 step of the core
-#: (``benchmarks/cost_model.py``, best of 3, 2-core machine shared at load 4.5-5.6,
-#: 2026-12-20): 0.71e-6 s (``wec_linear``, 1 DOF, linear PTO), 1.1e-6 s (``oswec_linear``,
-#: 1 DOF, rotary PTO), 2.1e-6 s (``rm3_linear`` and ``rm3_direct_drive``, 2 DOFs), 2.5e-6 s
-#: (the bundled ``wec_sphere``, 1 DOF and a hydraulic PTO), 5.6e-6 s (``rm3_hydraulic``, 2 DOFs
-#: and a hydraulic PTO: the circuit 3.5e-6 s, 3.3 DOF steps), 8.0e-6 s (``oswec_hydraulic``,
-#: 1 DOF and two hydraulic cylinders: 3.5e-6 s each). SECONDS_PER_DOF_STEP is about 2.3 times
-#: the 1.05e-6 s of a linear DOF, for the wall time of a shared machine; the estimates are
-#: then 2.2-4 times the measured CPU, on the long side, and the bundled case's 4 DOF steps are
-#: the 1e-5 s per step it was estimated at before the model followed the machine.
+#: state-free force, 3 for a hydraulic circuit). CPU per BDF2 step of the core measured by
+#: ``benchmarks/cost_model.py`` (best of 3, 2-core machine shared at load 5-10, 2026-12-20):
+#: 0.68e-6 s (``wec_linear``, 1 DOF, linear PTO), 0.94e-6 s (``oswec_linear``, 1 DOF, rotary
+#: PTO), 1.9e-6 s and 2.1e-6 s (``rm3_linear``, ``rm3_direct_drive``: 2 DOFs, a linear PTO or
+#: generator), so about 1e-6 s per DOF; 2.7e-6 s (the bundled ``wec_sphere``, 1 DOF and a
+#: hydraulic PTO), 4.4e-6 s (``rm3_hydraulic``, 2 DOFs and a hydraulic PTO: the circuit
+#: 2.5e-6 s, 2.6 DOF steps), 7.9e-6 s (``oswec_hydraulic``, 1 DOF and two hydraulic
+#: cylinders: 3.5e-6 s, 3.7 DOF steps each). SECONDS_PER_DOF_STEP is 2.5 times the 1e-6 s of
+#: a DOF, for the wall time of a shared machine: the estimates are 2.2-3.7 times the measured
+#: CPU, on the long side, and the bundled case's 1 + 3 DOF steps are the 1e-5 s per step it
+#: was estimated at when the model was keyed by case kind.
 SECONDS_PER_DOF_STEP = 2.5e-6
 SECONDS_PER_HARMONIC_SAMPLE = 5.0e-9
 #: float64 columns a WEC run keeps per output sample for each body DOF (its outputs,
