@@ -112,12 +112,12 @@ class StepCost:
     Attributes
     ----------
     step : float
-        Its share of one integrator step, in units of the step of one body (its DOFs, its
-        radiation states and the solver's work on them): 0 for a state-free force (a few
-        operations in a right-hand side that costs about a microsecond), about 3 for a
+        Its share of one integrator step, in units of the step of one body DOF (its motion,
+        its radiation states and the solver's work on them): 0 for a state-free force (a
+        few operations in a right-hand side that costs about a microsecond), about 3 for a
         hydraulic circuit, whose seven stiff states (valves, chamber compressibility) make
         the Newton iteration refresh its Jacobian often (measured figures:
-        :data:`wearlife.config.guards.SECONDS_PER_BODY_STEP`).
+        :data:`wearlife.config.guards.SECONDS_PER_DOF_STEP`).
     columns : int
         float64 columns it keeps per output sample (see :func:`step_cost`).
     """

@@ -86,7 +86,7 @@ PARAMETERS = (
 
 #: states of the circuit (:attr:`HydraulicPTO.states`)
 N_STATES = 7
-#: a hydraulic circuit's share of an integrator step, in body steps (:class:`StepCost`)
+#: a hydraulic circuit's share of an integrator step, in DOF steps (:class:`StepCost`)
 HYDRAULIC_STEP = 3.0
 
 OUTPUTS = (
@@ -262,8 +262,8 @@ class HydraulicPTO(Mounted):
     pto: PTO
     name: str = "pto"
 
-    #: seven stiff states; a step about three times a body's (the hydraulic RM3 against the
-    #: linear one, :data:`wearlife.config.guards.SECONDS_PER_BODY_STEP`)
+    #: seven stiff states, about three DOF steps a step (the hydraulic RM3 and flap against
+    #: the linear ones, :data:`wearlife.config.guards.SECONDS_PER_DOF_STEP`)
     cost: ClassVar[StepCost] = step_cost(OUTPUTS, n_states=N_STATES, step=HYDRAULIC_STEP)
 
     def __post_init__(self) -> None:
