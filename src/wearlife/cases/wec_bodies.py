@@ -50,7 +50,12 @@ from wearlife.plots import pto as plots_pto
 from wearlife.plots import wec as plots_wec
 from wearlife.progress import task as progress_task
 from wearlife.reliability.long_term import StateResult, state_failure
-from wearlife.reliability.motion_life import MotionWearAnalysis, analyse_motion
+from wearlife.reliability.motion_life import (
+    SEAL_WEAR_RATE,
+    MotionWearAnalysis,
+    analyse_motion,
+    seals_summary,
+)
 from wearlife.results import CaseResult, annotate
 from wearlife.stats import moments
 from wearlife.tribology.seal_friction import mean_sealed_pressure
@@ -65,7 +70,15 @@ from wearlife.wec.large_motion import end_stop_contacts, end_stop_summary
 from wearlife.wec.model import Excitation, WecMachine, WecResult, simulate
 from wearlife.wec.multibody import excitation_forces, multibody
 
-__all__ = ["KIND", "BodiesModel", "analyse_wear", "model_from_config", "run", "state_model"]
+__all__ = [
+    "KIND",
+    "BodiesModel",
+    "analyse_wear",
+    "model_from_config",
+    "run",
+    "seal_wear",
+    "state_model",
+]
 
 #: Pressure outputs of the hydraulic PTO: summary name -> output (and timeseries variable).
 PRESSURES = {
@@ -240,35 +253,58 @@ def _selection(sea_cfg: SeaStateSection, t: np.ndarray) -> tuple[np.ndarray, int
 
 
 def analyse_wear(
-    cfg: WecBodiesCase, sea_cfg: SeaStateSection, sim: WecResult, model: BodiesModel
+    cfg: WecBodiesCase,
+    sea_cfg: SeaStateSection,
+    sim: WecResult,
+    model: BodiesModel,
+    component: Any = None,
 ) -> MotionWearAnalysis:
-    """Sliding, contact pressure, wear and life of the seal on the PTO's relative motion.
+    """Sliding, contact pressure, wear and life of the seal on a PTO's relative motion.
 
-    A PTO with a seal (the hydraulic one) gives its normal force N(t) (the output tagged
-    ``seal_normal_force``), so with
+    ``component`` (default the case's PTO) with a seal (the hydraulic one) gives its normal
+    force N(t) (the output tagged ``seal_normal_force``), so with
     ``wear.contact_area`` the contact pressure is p(t) = N(t)/A_con; a linear PTO needs
     ``wear.contact_pressure`` or ``wear.normal_force``.
     """
-    pto = model.pto_component
+    pto = model.pto_component if component is None else component
     normal = sim.tagged("seal_normal_force", pto.name)
     return analyse_motion(
         sim.time,
-        _relative(model, sim, "position"),
+        _relative(model, sim, "position", pto),
         cfg.wear,
         AnalysisSection(window=_window(sea_cfg, sim.time), fit_interval=cfg.analysis.fit_interval),
         normal_force=sim.output(normal[0]) if normal else None,
-        velocity=_relative(model, sim, "velocity"),
+        velocity=_relative(model, sim, "velocity", pto),
     )
 
 
-def _relative(model: BodiesModel, sim: WecResult, what: str) -> np.ndarray:
-    """The PTO's stroke (or its rate) [m or m/s, rad or rad/s].
+def seal_wear(
+    cfg: WecBodiesCase,
+    sea_cfg: SeaStateSection,
+    sim: WecResult,
+    model: BodiesModel,
+    first: MotionWearAnalysis,
+) -> dict[str, MotionWearAnalysis]:
+    """The wear analysis of every component with a seal (an output tagged ``seal_normal_force``).
+
+    ``first`` is the case's PTO's (already computed); the others on their own strokes.
+    """
+    pto = model.pto_component
+    return {
+        c.name: first if c is pto else analyse_wear(cfg, sea_cfg, sim, model, c)
+        for c in model.machine.components
+        if sim.tagged("seal_normal_force", c.name)
+    }
+
+
+def _relative(model: BodiesModel, sim: WecResult, what: str, component: Any = None) -> np.ndarray:
+    """A PTO's stroke (or its rate) [m or m/s, rad or rad/s]; default the case's PTO.
 
     Its output tagged ``stroke`` / ``stroke_velocity`` where it has one (a cylinder on a
     linkage: the cylinder's stroke s(θ)), else x_a - x_b (v_a - v_b) of its mount; b = fixed:
     x_a.
     """
-    pto = model.pto_component
+    pto = model.pto_component if component is None else component
     tagged = sim.tagged("stroke" if what == "position" else "stroke_velocity", pto.name)
     if tagged:
         return sim.output(tagged[0])
@@ -329,6 +365,7 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecBodiesCase) -> StateResu
         dp = sim.output(dp_name[0])[sel]
         sealed = mean_sealed_pressure(dp, model.pto.seal.pressure_regularisation)
     result = wear.state_result(mean_sealed_pressure=sealed)
+    seals = seal_wear(cfg, sea_cfg, sim, model, wear)
     xr_ = _relative(model, sim, "position")
     stroke = xr_[sel]
     budget = sim.energy_balance(i0, i1)
@@ -346,6 +383,8 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecBodiesCase) -> StateResu
             (xr_, _relative(model, sim, "velocity")),
         ),
     }
+    if len(seals) > 1:
+        extras |= {SEAL_WEAR_RATE + name: a.life.wear_rate for name, a in seals.items()}
     if model.pto is not None:
         extras["beyond_half_stroke_fraction"] = _stroke_check(cfg, model, stroke)[
             "beyond_half_stroke_fraction"
@@ -505,6 +544,9 @@ def run(loaded: LoadedCase) -> CaseResult:
     if cfg.wear is not None:
         wear = analyse_wear(cfg, sea_cfg, response, model)
         summary.update(wear.summary())
+        seals = seal_wear(cfg, sea_cfg, response, model, wear)
+        if seals:
+            summary["seals"] = seals_summary(seals)
         datasets["wear"] = wear.timeseries
         figures.update(wear.figures())
     return CaseResult(summary=summary, datasets=datasets, figures=figures)

@@ -17,6 +17,7 @@ The share of the damage of state :math:`i` is :math:`q_i \\dot h_i / \\dot h`.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
@@ -118,6 +119,10 @@ def combine_replicates(records: Sequence[StateResult]) -> StateResult:
         replicates=tuple(records),
     )
 
+
+#: ``StateResult.extras`` key prefix of one seal's wear rate in a machine of several [m/s]
+#: (``seal_wear_rate.<component>``).
+SEAL_WEAR_RATE = "seal_wear_rate."
 
 #: The result of a state in which the machine does not operate.
 NOT_OPERATING = StateResult(
@@ -251,3 +256,43 @@ def long_term_life(
         mean_contact_pressure=float(np.sum(q * pressures * speeds) / v) if v > 0 else 0.0,
         operating_probability=float(np.sum(q[[r.operating for r in results]])),
     )
+
+
+def seal_lives(
+    lt: LongTermLife,
+    *,
+    allowed_wear: float,
+    running_in_time: float = 0.0,
+    prefix: str = SEAL_WEAR_RATE,
+) -> dict | None:
+    r"""Long-term wear rate and life of each seal of a machine of several; its life the shortest.
+
+    Seal k's long-term rate is :math:`\dot h_k = \sum_i q_i \dot h_{k,i}` with
+    :math:`\dot h_{k,i}` its own rate in operating state i (the extras ``<prefix><k>``) and,
+    in a state without them (survival, below cut-in, an infeasible state moved to survival),
+    the state's rate, the same for every seal (the declared survival motion, or 0 locked);
+    its life :math:`\Delta h / \dot h_k + t_0`. None when no state carries such extras
+    (a machine of one seal: :attr:`LongTermLife.life` is its life).
+    """
+    names = sorted({k[len(prefix) :] for r in lt.results for k in r.extras if k.startswith(prefix)})
+    if not names:
+        return None
+    dh = check_positive("allowed_wear", allowed_wear, "m")
+    t0 = check_nonnegative("running_in_time", running_in_time, "s")
+    q = lt.diagram.probability
+    by = {}
+    for name in names:
+        rates = np.array([r.extras.get(prefix + name, r.wear_rate) for r in lt.results])
+        rate = float(np.sum(q * rates))
+        life = LifeEstimate(
+            seconds=dh / rate + t0 if rate > 0.0 else math.inf,
+            wear_rate=rate,
+            running_in_time=t0,
+        )
+        by[name] = {"wear_rate_m_per_s": rate, "life": life.as_dict()}
+    limiting = min(by, key=lambda n: by[n]["life"]["seconds"])
+    return {
+        "by_component": by,
+        "machine_life_hours": by[limiting]["life"]["hours"],
+        "limiting_component": limiting,
+    }

@@ -19,7 +19,7 @@ from wearlife.constants import SECONDS_PER_HOUR
 from wearlife.errors import InputError
 from wearlife.plots import motion as plots
 from wearlife.reliability.life import LifeEstimate, time_to_wear_limit
-from wearlife.reliability.long_term import StateResult
+from wearlife.reliability.long_term import SEAL_WEAR_RATE, StateResult
 from wearlife.results import annotate
 from wearlife.stats import moments
 from wearlife.wear.archard import wear_depth_history
@@ -32,7 +32,7 @@ from wearlife.wear.cycles import (
 )
 from wearlife.wear.motion import SlidingFit, fit_sliding_speed
 
-__all__ = ["MotionWearAnalysis", "analyse_motion"]
+__all__ = ["SEAL_WEAR_RATE", "MotionWearAnalysis", "analyse_motion", "seals_summary"]
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -198,3 +198,38 @@ def analyse_motion(
         timeseries=ds,
         wear=wear,
     )
+
+
+def seals_summary(analyses: dict[str, MotionWearAnalysis]) -> dict:
+    r"""Sliding, normal force, wear rate and life of each seal of a machine; its life the shortest.
+
+    A machine of several cylinders wears out when its first seal reaches the wear limit, so its
+    life is :math:`\min_k T_k` over the seals' lives :math:`T_k = \Delta h / (K p_k v_k) + t_0`
+    (Yang, Hals & Moan eq. 24, each on its own cylinder's stroke).
+
+    Parameters
+    ----------
+    analyses : dict of str to MotionWearAnalysis
+        One per seal, keyed by the component that carries it (at least one).
+    """
+    if not analyses:
+        raise InputError("wear", None, "no component of the machine carries a seal")
+    by = {
+        name: {
+            "mean_sliding_speed": a.sliding.mean_speed,
+            "turning_points": a.sliding.turning_points,
+            "normal_force": {k: a.statistics["normal_force"][k] for k in ("mean", "std", "max")}
+            if "normal_force" in a.statistics
+            else None,
+            "contact_pressure": a.contact_pressure,
+            "wear_rate_m_per_s": a.life.wear_rate,
+            "life_hours": a.life.hours,
+        }
+        for name, a in analyses.items()
+    }
+    limiting = min(by, key=lambda n: by[n]["life_hours"])
+    return {
+        "by_component": by,
+        "machine_life_hours": by[limiting]["life_hours"],
+        "limiting_component": limiting,
+    }

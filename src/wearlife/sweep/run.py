@@ -37,7 +37,7 @@ from wearlife.outdir import OutputFolder, claim_output
 from wearlife.plots import reliability as plots
 from wearlife.reliability.extremes import climate_extremes
 from wearlife.reliability.infeasible import InfeasibleStates, declare_infeasible
-from wearlife.reliability.long_term import LongTermLife, StateResult, long_term_life
+from wearlife.reliability.long_term import LongTermLife, StateResult, long_term_life, seal_lives
 from wearlife.reliability.operating_window import (
     OperatingWindow,
     operating_window,
@@ -392,6 +392,7 @@ def _finish_sweep(
         "long_term": {
             **lt.summary(lt_cfg.top_contributors),
             **window.summary(diagram),
+            **_seals(lt, cfg.wear),
             "infeasible_states": declared,
             "extremes": extremes,
         },
@@ -418,6 +419,16 @@ def _finish_sweep(
         records_computed=swept.records_computed,
         residual_failures=failures,
     )
+
+
+def _seals(lt: LongTermLife, wear: Any) -> dict:
+    """``seals``: each seal's long-term life in a machine of several (none with one seal)."""
+    seals = seal_lives(
+        lt,
+        allowed_wear=wear.allowed_wear,
+        running_in_time=wear.running_in_hours * SECONDS_PER_HOUR,
+    )
+    return {} if seals is None else {"seals": seals}
 
 
 def _check_sweep_kind(folder: Path, kind: str) -> None:

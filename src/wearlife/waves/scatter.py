@@ -4,7 +4,7 @@ A scatter diagram is a list of sea states :math:`(H_s, T)` with probabilities of
 :math:`q_i` (:math:`\\sum_i q_i = 1`). Three sources:
 
 * a CSV with columns ``Hs`` [m], ``period`` [s], ``period_kind`` (Tp|Tz|T1|Te) and
-  ``probability`` (:func:`read_scatter`);
+  ``probability`` (:func:`read_scatter`; lines starting with ``#`` are comments);
 * a 2-D CSV count table: the first row is ``Hs/<kind>`` then the period of each column [s];
   each following row is an :math:`H_s` [m] then the counts (normalised to probabilities);
 * a parametric joint model discretised into bins (:func:`discretise_joint_model`): the
@@ -47,6 +47,9 @@ PROBABILITY_TOLERANCE = 1e-3
 
 #: The bundled example site model (northern North Sea, Haver et al.).
 EXAMPLE_JOINT_MODEL = "north_sea_joint_model.toml"
+
+#: A CSV line starting with this (after blanks) is a comment: the source of a bundled diagram.
+COMMENT = "#"
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -216,7 +219,9 @@ def read_scatter(path: str | Path, *, period_kind: str | None = None) -> Scatter
     try:
         with path.open(newline="", encoding="utf-8-sig") as fh:
             rows = [
-                [c.strip() for c in row] for row in csv.reader(fh) if any(c.strip() for c in row)
+                [c.strip() for c in row]
+                for row in csv.reader(fh)
+                if any(c.strip() for c in row) and not row[0].lstrip().startswith(COMMENT)
             ]
     except (OSError, UnicodeDecodeError, csv.Error) as exc:
         raise InputError("scatter", str(path), f"cannot be read ({exc})") from None
