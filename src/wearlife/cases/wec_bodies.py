@@ -46,6 +46,7 @@ from wearlife.hydro.fit_quality import check_fits
 from wearlife.hydro.frequency_response import LinearPTO as FrequencyPTO
 from wearlife.hydro.frequency_response import frequency_response
 from wearlife.hydro.state_space import AUTO, RadiationStateSpaceMIMO
+from wearlife.plots import flap as plots_flap
 from wearlife.plots import pto as plots_pto
 from wearlife.plots import wec as plots_wec
 from wearlife.progress import task as progress_task
@@ -541,6 +542,8 @@ def run(loaded: LoadedCase) -> CaseResult:
     }
     if hydraulic:
         figures["pressures"] = lambda: plots_pto.pressures(timeseries)
+    if plots_flap.cylinder_names(response):
+        figures["flap_cylinders"] = lambda: plots_flap.flap_and_cylinders(response, pto.dof)
     if cfg.wear is not None:
         wear = analyse_wear(cfg, sea_cfg, response, model)
         summary.update(wear.summary())
@@ -582,6 +585,8 @@ def _energy(response: WecResult, i0: int, i1: int) -> dict:
         "absorbed_mean_power": window["input"] / span,
         "generator_mean_power": window["generator"] / span,
         "losses_mean_power_by_element": {k: v / span for k, v in window["losses"].items()},
+        "stored_mean_power_by_store": {k: v / span for k, v in window["stored_change"].items()},
+        "useful_mean_power_by_element": {k: v / span for k, v in window["useful"].items()},
         "window_relative_residual": window["relative_residual"],
     }
 

@@ -109,27 +109,43 @@ def bonds_from_energy(energy: dict[str, Any]) -> list[Bond]:
     side_power = {
         key: sum(_budget_power(energy, e) for e in entries) for key, _, _, _, entries, _ in SIDES
     }
+    return _chain_bonds(
+        CHAIN,
+        SIDES,
+        side_power,
+        float(energy["absorbed_mean_power"]),
+        float(energy["generator_mean_power"]),
+    )
+
+
+def _chain_bonds(
+    chain: tuple, sides: tuple, side_power: dict[str, float], absorbed: float, generator: float
+) -> list[Bond]:
+    """Bonds of ``chain``: each carries the one before it less the side bonds between them.
+
+    The last one (into the load) carries the generator's power, so the residual shows at GY.
+    """
     bonds: list[Bond] = []
-    flow = float(energy["absorbed_mean_power"])
-    keys = [key for key, _, _ in CHAIN]
+    flow = absorbed
+    keys = [key for key, _, _ in chain]
     for i in range(len(keys) - 1):
         here = keys[i]
-        for key, junction, *_ in SIDES:
+        for key, junction, *_ in sides:
             if junction == here:
                 bonds.append(Bond(here, key, side_power[key]))
                 flow -= side_power[key]
         if keys[i + 1] == "load":
-            flow = float(energy["generator_mean_power"])
+            flow = generator
         bonds.append(Bond(here, keys[i + 1], flow))
     return bonds
 
 
-def layout() -> list[Node]:
+def layout(chain: tuple = CHAIN, sides: tuple = SIDES) -> list[Node]:
     """Positions of the chain and side nodes in the SVG's coordinates."""
-    nodes = [Node(k, s, label, 60.0 + 118.0 * i, 200.0) for i, (k, s, label) in enumerate(CHAIN)]
+    nodes = [Node(k, s, label, 60.0 + 118.0 * i, 200.0) for i, (k, s, label) in enumerate(chain)]
     where = {n.key: n for n in nodes}
     count: dict[tuple[str, bool], int] = {}
-    for key, junction, symbol, label, _, above in SIDES:
+    for key, junction, symbol, label, _, above in sides:
         j = where[junction]
         n = count.get((junction, above), 0)
         count[(junction, above)] = n + 1
@@ -139,7 +155,103 @@ def layout() -> list[Node]:
 
 
 #: Junctions with two side elements on one side of the chain (drawn side by side).
-_PAIRED = {"buoy"}
+_PAIRED = {"buoy", "flap"}
+
+#: The chain of a hinged flap and one cylinder on its linkage: the flap's angular velocity
+#: junction (rotational port: moment M, rate θ̇) and the cylinder's stroke-rate junction
+#: (linear port: force F, rate ṡ) joined by the linkage, a transformer of modulus ds/dθ
+#: (M = (ds/dθ) F, ṡ = (ds/dθ) θ̇, so M θ̇ = F ṡ), then the cylinder's circuit as for ``wec``.
+FLAP_CHAIN = (
+    ("waves", "Se", "waves (M_exc)"),
+    ("flap", "1", "flap rate θ̇"),
+    ("linkage", "TF", "linkage ds/dθ"),
+    ("rod", "1", "stroke rate ṡ"),
+    *CHAIN[2:],
+)
+
+#: Side elements of :data:`FLAP_CHAIN`, as :data:`SIDES`; ``{c}`` is the cylinder's name, ``*``
+#: any component's, ``others`` the circuits of the other cylinders.
+FLAP_SIDES = (
+    ("mass", "flap", "I:C", "flap inertia, hydrostatics", ("stored:buoy",), True),
+    ("others", "flap", "TF", "other cylinders", ("others",), True),
+    ("stops", "flap", "C:R", "hinge stops", ("stored:*.end_stop", "loss:*.end_stop_loss"), False),
+    ("seal", "rod", "R", "seal friction", ("loss:{c}.seal_friction",), False),
+    (
+        "oil",
+        "chambers",
+        "C",
+        "chamber compliance",
+        ("stored:{c}.oil", "loss:{c}.compressibility_exchange"),
+        True,
+    ),
+    ("valves", "chambers", "R", "check valves", ("loss:{c}.valves",), False),
+    ("gas", "accumulators", "C", "accumulators (gas)", ("stored:{c}.gas",), True),
+    ("leak", "accumulators", "R", "motor leakage", ("loss:{c}.motor_leakage",), False),
+    ("friction", "shaft", "R", "motor friction", ("loss:{c}.motor_friction",), False),
+    (
+        "shaft_store",
+        "shaft",
+        "I:R",
+        "shaft inertia, damping",
+        ("stored:{c}.shaft", "loss:{c}.shaft_damping"),
+        True,
+    ),
+)
+
+
+def _window_powers(energy: dict[str, Any]) -> dict[str, dict[str, float]]:
+    """A ``wec_bodies`` summary's window mean powers by kind (loss, stored, useful) [W]."""
+    return {
+        "loss": energy["losses_mean_power_by_element"],
+        "stored": energy["stored_mean_power_by_store"],
+        "useful": energy["useful_mean_power_by_element"],
+    }
+
+
+def flap_bonds(energy: dict[str, Any], cylinder: str) -> list[Bond]:
+    """Bonds of a hinged flap and its cylinder ``cylinder`` (:data:`FLAP_CHAIN`) [W].
+
+    From a ``wec_bodies`` summary's ``energy_balance`` (window mean powers by element): the
+    flap's junction hands the linkage what the waves give less its own storage, the hinge
+    stops and the other cylinders' circuits (each the sum of its losses, storage and
+    generator); the load gets this cylinder's generator power.
+    """
+    powers = _window_powers(energy)
+    prefix = f"{cylinder}."
+    generators = {k.split(".", 1)[0] for k in powers["useful"] if "." in k}
+
+    def entry(spec: str) -> float:
+        if spec == "others":
+            return sum(
+                v
+                for table in powers.values()
+                for k, v in table.items()
+                if k.split(".", 1)[0] in generators - {cylinder}
+            )
+        kind, name = spec.split(":")
+        name = name.format(c=cylinder)
+        table = powers[kind]
+        if name.startswith("*."):
+            return sum(v for k, v in table.items() if k.split(".", 1)[-1] == name[2:])
+        return float(table.get(name, 0.0))
+
+    side_power = {key: sum(entry(e) for e in entries) for key, _, _, _, entries, _ in FLAP_SIDES}
+    useful = sum(v for k, v in powers["useful"].items() if k.startswith(prefix))
+    return _chain_bonds(
+        FLAP_CHAIN, FLAP_SIDES, side_power, float(energy["absorbed_mean_power"]), useful
+    )
+
+
+def flap_labels(component: dict[str, Any], moment_arm: float) -> dict[str, str]:
+    """Labels of the flap chain's TF and GY nodes, with their moduli.
+
+    ``component`` is the cylinder's table in a ``wec_bodies`` summary's ``components``,
+    ``moment_arm`` its ds/dθ with the flap upright [m/rad].
+    """
+    return {
+        "linkage": f"linkage ds/dθ {moment_arm:.3g} m/rad",
+        **parameter_labels(component),
+    }
 
 
 def _watts(power: float) -> str:
@@ -156,13 +268,23 @@ def parameter_labels(pto: dict[str, Any]) -> dict[str, str]:
     }
 
 
-def svg(bonds: list[Bond], *, labels: dict[str, str] | None = None, title: str = "") -> str:
+def svg(
+    bonds: list[Bond],
+    *,
+    labels: dict[str, str] | None = None,
+    title: str = "",
+    chain: tuple = CHAIN,
+    sides: tuple = SIDES,
+) -> str:
     """Inline SVG of the bond graph: symbols, half-arrow bonds and their mean powers.
 
-    ``labels`` replaces the label of some nodes (by key, e.g. :func:`parameter_labels`).
+    ``labels`` replaces the label of some nodes (by key, e.g. :func:`parameter_labels`);
+    ``chain`` and ``sides`` are :data:`CHAIN` / :data:`SIDES` or :data:`FLAP_CHAIN` /
+    :data:`FLAP_SIDES`.
     """
     nodes = {
-        n.key: Node(n.key, n.symbol, (labels or {}).get(n.key, n.label), n.x, n.y) for n in layout()
+        n.key: Node(n.key, n.symbol, (labels or {}).get(n.key, n.label), n.x, n.y)
+        for n in layout(chain, sides)
     }
     width = max(n.x for n in nodes.values()) + 80.0
     parts = [

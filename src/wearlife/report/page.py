@@ -24,6 +24,7 @@ from wearlife.errors import InputError
 from wearlife.formatting import format_number
 from wearlife.report import bond_graph
 from wearlife.results import summary_unit
+from wearlife.wec.linkage_cylinder import Linkage
 
 _STYLE = """
 body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222}
@@ -187,6 +188,37 @@ def _run_sections(summary: dict[str, Any]) -> list[str]:
             "window, from the energy budget; a negative side power is energy the element "
             "released.</p>"
             + bond_graph.svg(bonds, labels=bond_graph.parameter_labels(summary["pto"]))
+        )
+    out += _flap_bond_graphs(summary)
+    return out
+
+
+def _flap_bond_graphs(summary: dict[str, Any]) -> list[str]:
+    """A bond graph per cylinder on a hinged flap's linkage (``wec_bodies`` runs with them)."""
+    energy = summary.get("energy_balance")
+    cylinders = [c for c in summary.get("components", []) if c.get("type") == "linkage_cylinder"]
+    if not cylinders or not energy or "useful_mean_power_by_element" not in energy:
+        return []
+    out = [
+        "<h2>The flap and its cylinders as bond graphs</h2>"
+        '<p class="note">The flap\'s rotational port (moment M, angular velocity θ̇) drives '
+        "each cylinder's linear port (force F, stroke rate ṡ) through the linkage, a "
+        "transformer TF of modulus ds/dθ (M = (ds/dθ) F, ṡ = (ds/dθ) θ̇); each bond carries its "
+        "mean power over the statistics window, from the energy budget.</p>"
+    ]
+    for c in cylinders:
+        arm = Linkage(
+            hinge=tuple(c["hinge"]), rod_end=tuple(c["rod_end"]), barrel=tuple(c["barrel"])
+        ).stroke(0.0)[1]
+        out.append(
+            f"<h3>{escape(c['name'])}</h3>"
+            + bond_graph.svg(
+                bond_graph.flap_bonds(energy, c["name"]),
+                labels=bond_graph.flap_labels(c, arm),
+                title=f"bond graph of the flap and {c['name']}",
+                chain=bond_graph.FLAP_CHAIN,
+                sides=bond_graph.FLAP_SIDES,
+            )
         )
     return out
 
