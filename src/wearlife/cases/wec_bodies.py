@@ -315,6 +315,18 @@ def _relative(model: BodiesModel, sim: WecResult, what: str, component: Any = No
     return value
 
 
+def _stops_motion(model: BodiesModel, sim: WecResult) -> tuple[np.ndarray, np.ndarray] | None:
+    """(position, velocity) of the end stops' own mount, x_a - x_b (None without stops).
+
+    The PTO's stroke for the ``[pto]`` form; a stops component on a flap's hinge DOF sees the
+    angle θ [rad] and its rate, not a cylinder's stroke.
+    """
+    stops = next((c for c in model.machine.components if isinstance(c, EndStopsComponent)), None)
+    if stops is None:
+        return None
+    return tuple(_relative(model, sim, what, stops) for what in ("position", "velocity"))
+
+
 def _stroke_check(cfg: WecBodiesCase, model: BodiesModel, xr_: np.ndarray) -> dict[str, float]:
     """Largest stroke and the fraction of samples beyond the hydraulic cylinder's half stroke.
 
@@ -378,11 +390,7 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecBodiesCase) -> StateResu
         "stroke_max_abs": float(np.max(np.abs(stroke))),
         "generator_mean_power": budget["generator"] / span,
         "energy_residual": budget["relative_residual"],
-        **end_stop_contacts(
-            sim,
-            model.stops,
-            (xr_, _relative(model, sim, "velocity")),
-        ),
+        **end_stop_contacts(sim, model.stops, _stops_motion(model, sim)),
     }
     if len(seals) > 1:
         extras |= {SEAL_WEAR_RATE + name: a.life.wear_rate for name, a in seals.items()}
@@ -504,7 +512,7 @@ def run(loaded: LoadedCase) -> CaseResult:
             "wave_elevation": moments(eta[sel], with_cov=False),
         },
         "energy_balance": _energy(response, i0, i1),
-        **end_stop_summary(response, model.stops, (xr_, vr)),
+        **end_stop_summary(response, model.stops, _stops_motion(model, response)),
     }
     if hydraulic:
         summary["oil_conservation"] = _oil(response, model)

@@ -31,6 +31,8 @@ BREAKER_INDEX = 0.78
 HMAX_OVER_HS = 1.86
 #: Offshore Hs quantile up to which the saturated row integrates the model [-].
 _TAIL_QUANTILE = 1.0 - 1e-12
+#: Hs bins over the offshore tail that the saturated row sums (its Tp | Hs varies along it).
+TAIL_BINS = 200
 
 
 def breaking_hs(
@@ -87,16 +89,18 @@ def depth_limited_diagram(
             f"the last edge must be <= the breaking Hs {cap:.4g} m of {depth:g} m water",
         )
     top = max(float(model.hs_ppf(_TAIL_QUANTILE)), 2.0 * cap)
-    full = discretise_joint_model(model, np.append(he, top), np.asarray(tp_edges, dtype=float))
-    saturated = np.isclose(full.hs, 0.5 * (he[-1] + top))
+    tail = np.linspace(he[-1], top, TAIL_BINS + 1)[1:]
+    full = discretise_joint_model(model, np.append(he, tail), np.asarray(tp_edges, dtype=float))
+    below = full.hs < he[-1]
+    periods = np.unique(full.period[~below])
+    saturated = np.array([full.probability[~below & (full.period == t)].sum() for t in periods])
     return ScatterDiagram(
-        hs=np.where(saturated, cap, full.hs),
-        period=full.period,
+        hs=np.concatenate([full.hs[below], np.full(periods.size, cap)]),
+        period=np.concatenate([full.period[below], periods]),
         period_kind=full.period_kind,
-        probability=full.probability,
+        probability=np.concatenate([full.probability[below], saturated]),
         source=f"{full.source}, depth-limited at {depth:g} m (Hs <= {cap:.3g} m)",
         truncated_probability=full.truncated_probability,
     )
-
 
 __all__ = ["BREAKER_INDEX", "HMAX_OVER_HS", "breaking_hs", "depth_limited_diagram"]
