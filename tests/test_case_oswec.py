@@ -24,6 +24,8 @@ from wearlife.config.bodies import HydroBodiesSection, bodies_dataset
 from wearlife.config.paths import case_file_path
 from wearlife.errors import InputError
 from wearlife.hydro.load import load_hydrodynamics
+from wearlife.report import bond_graph
+from wearlife.report.page import _flap_bond_graphs
 from wearlife.wec.linkage_cylinder import Linkage
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
@@ -193,3 +195,99 @@ def test_top_heavy_flap_is_refused():
 def _flap_file():
     path = case_file_path("wearlife:oswec_flap_capytaine.nc", LINEAR.parent, "hydrodynamics")
     return load_hydrodynamics(path)
+
+
+def test_every_cylinder_wears_its_own_seal_and_the_machine_the_first_to_go(hydraulic):
+    """Each seal on its own cylinder's |ṡ| = |ds/dθ(θ)| |θ̇|; the first keeps the run's keys."""
+    ts = hydraulic.datasets["timeseries"]
+    s = hydraulic.summary
+    cfg = tomllib.loads(HYDRAULIC.read_text())
+    seals = s["seals"]["by_component"]
+    assert set(seals) == {"cylinder_fore", "cylinder_aft"}
+    fore = seals["cylinder_fore"]
+    assert fore["life_hours"] == s["life"]["hours"]
+    assert fore["mean_sliding_speed"] == s["sliding"]["mean_speed"]
+    sel = (
+        (ts["time"] >= SHORT["stats_window"][0]) & (ts["time"] <= SHORT["stats_window"][1])
+    ).values
+    theta = ts["position"].sel(body="flap").values[sel]
+    rate = ts["velocity"].sel(body="flap").values[sel]
+    wear = cfg["wear"]
+    for pins in cfg["components"][:2]:
+        linkage = Linkage(
+            hinge=tuple(pins["hinge"]), rod_end=tuple(pins["rod_end"]), barrel=tuple(pins["barrel"])
+        )
+        arm = np.array([linkage.stroke(x)[1] for x in theta])
+        seal = seals[pins["name"]]
+        assert seal["mean_abs_velocity"] == pytest.approx(np.mean(np.abs(arm * rate)), rel=1e-3)
+        assert seal["contact_pressure"] == pytest.approx(
+            seal["normal_force"]["mean"] / wear["contact_area"], rel=1e-9
+        )
+        k_p_v = wear["wear_coefficient"] * seal["contact_pressure"] * seal["mean_sliding_speed"]
+        assert seal["life_hours"] == pytest.approx(wear["allowed_wear"] / k_p_v / 3600, rel=1e-9)
+    # the two cylinders mirror each other: their seals wear alike, not identically
+    assert seals["cylinder_aft"]["life_hours"] == pytest.approx(fore["life_hours"], rel=0.05)
+    assert seals["cylinder_aft"]["life_hours"] != fore["life_hours"]
+    limiting = min(seals, key=lambda n: seals[n]["life_hours"])
+    assert s["seals"]["limiting_component"] == limiting
+    assert s["seals"]["machine_life_hours"] == seals[limiting]["life_hours"]
+    # the hinge stops do not engage in the example sea (|θ| < 0.55 rad)
+    assert s["end_stops"]["end_stop_contacts"] == 0
+    assert np.max(np.abs(ts["position"].values)) < s["end_stops"]["upper"]
+
+
+def test_units_of_the_hinge_dof(hydraulic, linear):
+    """θ in rad, θ̇ in rad s-1, the excitation a moment; a cylinder's stroke and force m, N."""
+    for case in (hydraulic, linear):
+        ts = case.datasets["timeseries"]
+        assert ts["position"].attrs["units"] == "rad"
+        assert ts["velocity"].attrs["units"] == "rad s-1"
+        assert ts["excitation_force"].attrs["units"] == "N m"
+    ts = hydraulic.datasets["timeseries"]
+    assert (ts["relative_position"].attrs["units"], ts["pto_force"].attrs["units"]) == ("m", "N")
+    ts = linear.datasets["timeseries"]  # the rotary damper: its stroke is the angle
+    assert (ts["relative_position"].attrs["units"], ts["pto_force"].attrs["units"]) == (
+        "rad",
+        "N m",
+    )
+
+
+def test_flap_figure_shows_angle_strokes_and_pressures(hydraulic, linear):
+    assert "flap_cylinders" not in linear.figures  # no cylinder on a linkage
+    fig = hydraulic.figures["flap_cylinders"]()
+    angle, stroke, pressure = fig.axes[:3]
+    assert "rad" in angle.get_ylabel() and "[m]" in stroke.get_ylabel()
+    assert "MPa" in pressure.get_ylabel()
+    assert len(stroke.get_lines()) == 2 and len(pressure.get_lines()) == 4
+    ts = hydraulic.datasets["timeseries"]
+    np.testing.assert_array_equal(stroke.get_lines()[0].get_ydata(), ts["relative_position"])
+    np.testing.assert_array_equal(
+        pressure.get_lines()[0].get_ydata(), ts["pressure_a"].values / 1e6
+    )
+
+
+def test_bond_graph_of_each_cylinder_balances_through_the_linkage(hydraulic):
+    """Every junction and TF balances; the budget's residual shows at GY alone."""
+    e = hydraulic.summary["energy_balance"]
+    absorbed = e["absorbed_mean_power"]
+    residual = e["window_relative_residual"] * absorbed
+    for name in ("cylinder_fore", "cylinder_aft"):
+        bonds = bond_graph.flap_bonds(e, name)
+
+        def balance(key, bonds=bonds):
+            return sum(b.power for b in bonds if b.target == key) - sum(
+                b.power for b in bonds if b.source == key
+            )
+
+        for key in ("flap", "linkage", "rod", "piston", "chambers", "accumulators", "motor"):
+            assert abs(balance(key)) <= 1e-9 * absorbed, (name, key)
+        assert balance("generator") == pytest.approx(residual, abs=1e-6 * absorbed)
+        load = next(b for b in bonds if b.target == "load")
+        assert load.power == pytest.approx(e["useful_mean_power_by_element"][f"{name}.generator"])
+        into = next(b for b in bonds if b.target == "linkage").power
+        assert 0.3 * absorbed < into < 0.7 * absorbed  # each of the two takes about half
+    labels = bond_graph.flap_labels(hydraulic.summary["components"][0], -2.4)
+    assert labels["linkage"] == "linkage ds/dθ -2.4 m/rad"
+    page = "".join(_flap_bond_graphs(hydraulic.summary))
+    assert page.count("<svg") == 2 and "linkage ds/dθ -2.4 m/rad" in page
+    assert "linkage ds/dθ 2.4 m/rad" in page

@@ -28,7 +28,7 @@ from wearlife.waves.scatter import discretise_joint_model, load_joint_model, rea
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
 
-import nearshore_climate  # noqa: E402
+import nearshore_climate
 
 FILE = bundled_folder() / "nearshore_10m9_scatter.csv"
 DEPTH = 10.9

@@ -18,7 +18,7 @@ import os
 import resource
 import shutil
 import tempfile
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Collection, Mapping, Sequence
 from dataclasses import dataclass, field
 from datetime import UTC, datetime
 from pathlib import Path
@@ -196,14 +196,30 @@ HEAVE_LONG_NAMES: dict[str, str] = {
 }
 
 
+#: Units of the motion variables when their DOF is a rotation (Roll, Pitch, Yaw: a hinged
+#: flap's angle θ), where :data:`VARIABLE_ATTRIBUTES` gives a translation's.
+ROTATION_UNITS: dict[str, str] = {
+    "position": "rad",
+    "velocity": "rad s-1",
+    "excitation_force": "N m",
+    "relative_position": "rad",
+    "relative_velocity": "rad s-1",
+    "pto_force": "N m",
+}
+
+
 def annotate(
-    ds: xr.Dataset, long_names: Mapping[str, str] | None = None, **run_attrs: Any
+    ds: xr.Dataset,
+    long_names: Mapping[str, str] | None = None,
+    rotational: Collection[str] = (),
+    **run_attrs: Any,
 ) -> xr.Dataset:
     """Copy of ``ds`` with ``units``/``long_name`` on every variable and run metadata in attrs.
 
     ``long_names`` replaces the registry's ``long_name`` of some variables where a case gives
     them a more specific meaning (a ``wec`` run's ``position`` is the buoy heave); the units
-    always come from the registry.
+    come from the registry, or from :data:`ROTATION_UNITS` for the variables named in
+    ``rotational`` (those of a rotation DOF: rad, rad s-1, N m).
 
     Raises
     ------
@@ -215,6 +231,7 @@ def annotate(
         if name not in VARIABLE_ATTRIBUTES:
             raise KeyError(f"variable {name!r} has no entry in VARIABLE_ATTRIBUTES")
         units, long_name = VARIABLE_ATTRIBUTES[name]
+        units = ROTATION_UNITS[name] if name in rotational else units
         long_name = (long_names or {}).get(name, long_name)
         out[name].attrs.update(units=units, long_name=long_name)
     out.attrs.update(

@@ -68,7 +68,8 @@ from wearlife.wec.end_stops import EndStopsComponent
 from wearlife.wec.forces import LinearPTO
 from wearlife.wec.hydraulic_pto import HydraulicPTO, accumulator_check
 from wearlife.wec.large_motion import end_stop_contacts, end_stop_summary
-from wearlife.wec.model import Excitation, WecMachine, WecResult, simulate
+from wearlife.wec.linkage_cylinder import LinkageCylinder
+from wearlife.wec.model import ROTATIONS, Excitation, WecMachine, WecResult, simulate
 from wearlife.wec.multibody import excitation_forces, multibody
 
 __all__ = [
@@ -428,6 +429,10 @@ def run(loaded: LoadedCase) -> CaseResult:
     pto_force = response.output(response.tagged("pto_force", pto.name)[0])
     power = response.output(response.tagged("absorbed_power", pto.name)[0])
     force_name = "PTO force f on the relative motion (+f on the first body, -f on the second)"
+    linkage = isinstance(pto, LinkageCylinder)
+    rotational = () if mode not in ROTATIONS else ("position", "velocity", "excitation_force")
+    if rotational and not linkage:  # a rotary PTO on the hinge: its stroke is the angle
+        rotational += ("relative_position", "relative_velocity", "pto_force")
     extra_vars = {}
     if hydraulic:
         extra_vars = {
@@ -457,7 +462,17 @@ def run(loaded: LoadedCase) -> CaseResult:
             "velocity": f"{mode} velocity of each body",
             "excitation_force": f"wave excitation force on each body, {mode}",
             "pto_force": force_name,
+            **(
+                {
+                    "relative_position": f"stroke s(θ) of {pto.name} on the linkage",
+                    "relative_velocity": f"stroke rate of {pto.name} (its seals' sliding)",
+                    "pto_force": f"axial force of {pto.name}",
+                }
+                if linkage
+                else {}
+            ),
         },
+        rotational=rotational,
         case_kind=KIND,
         case_name=cfg.case.name,
     )

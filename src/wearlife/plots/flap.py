@@ -12,8 +12,9 @@ from wearlife.wec.model import WecResult
 
 
 def cylinder_names(sim: WecResult) -> list[str]:
-    """The components of ``sim`` with a stroke output (tag ``stroke``), in machine order."""
-    return [name.split(".", 1)[0] for name in sim.tagged("stroke")]
+    """The cylinders of ``sim``: a stroke (tag ``stroke``) and chamber pressures, in order."""
+    names = [name.split(".", 1)[0] for name in sim.tagged("stroke")]
+    return [n for n in names if f"{n}.pressure_a" in sim.dataset.data_vars]
 
 
 def flap_and_cylinders(sim: WecResult, dof: str) -> Figure:

@@ -217,6 +217,7 @@ def seals_summary(analyses: dict[str, MotionWearAnalysis]) -> dict:
     by = {
         name: {
             "mean_sliding_speed": a.sliding.mean_speed,
+            "mean_abs_velocity": a.mean_abs_velocity,
             "turning_points": a.sliding.turning_points,
             "normal_force": {k: a.statistics["normal_force"][k] for k in ("mean", "std", "max")}
             if "normal_force" in a.statistics

@@ -103,4 +103,5 @@ def depth_limited_diagram(
         truncated_probability=full.truncated_probability,
     )
 
+
 __all__ = ["BREAKER_INDEX", "HMAX_OVER_HS", "breaking_hs", "depth_limited_diagram"]
