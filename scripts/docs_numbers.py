@@ -14,9 +14,11 @@ this script and commit the rewritten docs with ``docs/numbers.json``.
 Groups: ``runs`` (the bundled cases run once each), ``seeds`` (the published WEC case over ten
 random-phase seeds: Yang, Hals & Moan Table 1 statistics), ``long_term`` (the bundled
 long-term examples: sweeps and the probabilistic life), ``control`` (docs/control.md:
-``scripts/control_per_state.py``, about 40 s), ``study`` (docs/study.md: ``wearlife study``
-of the bundled study, its resume and a sweep check of its best design; about 5 CPU-minutes,
-10-16 min of wall time on a loaded two-core machine; it quotes CPU times, not wall times).
+``scripts/control_per_state.py``, about 40 s), ``flap`` (docs/flap.md: the flap's sweep
+over the nearshore climate and its reliability, about 2 min), ``study`` (docs/study.md:
+``wearlife study`` of the bundled study, its resume and a sweep check of its best design;
+about 5 CPU-minutes, 10-16 min of wall time on a loaded two-core machine; it quotes CPU times,
+not wall times).
 """
 
 from __future__ import annotations
@@ -217,6 +219,37 @@ def group_long_term(workers: int = 2) -> dict[str, dict[str, Any]]:
         out["lb.life_h"] = _entry(linear["life"]["hours"], ".0f")
         out["lb.mean_sliding_speed"] = _entry(linear["mean_sliding_speed"], ".3f")
         out["lb.operating_probability"] = _entry(linear["operating_probability"], ".3f")
+    return out
+
+
+def group_flap(workers: int = 2) -> dict[str, dict[str, Any]]:
+    """docs/flap.md: the flap's long-term sweep (examples/oswec_hydraulic.toml) and reliability."""
+    import wearlife
+
+    out: dict[str, dict[str, Any]] = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        case = EXAMPLES / "oswec_hydraulic.toml"
+        swept = wearlife.sweep(case, Path(tmp) / "sweep", workers=workers)
+        s = swept.summary
+        lt = s["long_term"]
+        out["flap.lt.states"] = _entry(s["scatter"]["states"], "d")
+        out["flap.lt.operating_states"] = _entry(int(swept.states["state_operating"].sum()), "d")
+        out["flap.lt.truncated"] = _entry(100 * s["scatter"]["truncated_probability"], ".1f")
+        out["flap.lt.operating_probability"] = _entry(lt["operating_probability"], ".3f")
+        out["flap.lt.survival_probability"] = _entry(lt["survival_probability"], ".3f")
+        out["flap.lt.end_stop_states"] = _entry(lt["end_stop_states"]["engaged"], "d")
+        out["flap.lt.life_h"] = _entry(lt["life"]["hours"], ".0f")
+        out["flap.lt.life_operating_h"] = _entry(lt["life_operating_hours"], ".0f")
+        for name, seal in lt["seals"]["by_component"].items():
+            out[f"flap.lt.{name}.life_h"] = _entry(seal["life"]["hours"], ".0f")
+        out["flap.lt.machine_life_h"] = _entry(lt["seals"]["machine_life_hours"], ".0f")
+        rel = wearlife.reliability(case, swept, Path(tmp) / "rel").summary
+        r = rel["reliability"]
+        out["flap.rel.life_at_target_h"] = _entry(r["life_at_target_hours"], ".0f")
+        out["flap.rel.target"] = _entry(r["target_reliability"], "g")
+        for p in r["failure_probability"]:
+            t = f"{p['t_hours']:.0f}"
+            out[f"flap.rel.p{t}.mc"] = _entry(p["monte_carlo"]["probability"], ".3g")
     return out
 
 
@@ -431,6 +464,7 @@ GROUPS: dict[str, Callable[[], dict[str, dict[str, Any]]]] = {
     "seeds": group_seeds,
     "long_term": group_long_term,
     "control": group_control,
+    "flap": group_flap,
     "study": group_study,
 }
 

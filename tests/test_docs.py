@@ -141,6 +141,6 @@ def test_quoted_run_numbers_match_fresh_runs():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("group", ["seeds", "long_term", "control"])
+@pytest.mark.parametrize("group", ["seeds", "long_term", "control", "flap"])
 def test_quoted_sweep_and_seed_numbers_match_fresh_runs(group):
     _compare_fresh(group)
