@@ -231,10 +231,12 @@ def test_every_cylinder_wears_its_own_seal_and_the_machine_the_first_to_go(hydra
     limiting = min(seals, key=lambda n: seals[n]["life_hours"])
     assert s["seals"]["limiting_component"] == limiting
     assert s["seals"]["machine_life_hours"] == seals[limiting]["life_hours"]
-    # the hinge stops hold the flap short of the angle where the shortening cylinder reaches
-    # its half stroke, |P(θ) - P_b| - 5 m = -1.5 m at sin θ = (5² - 3.5²) / (2 · 3 · 4)
+    # the hinge stops engage short of the angle where the shortening cylinder reaches its half
+    # stroke, |P(θ) - P_b| - 5 m = -1.5 m at sin θ = (5² - 3.5²) / (2 · 3 · 4), and not at all
+    # in the example sea
     assert s["end_stops"]["upper"] == -s["end_stops"]["lower"] < np.arcsin((25 - 3.5**2) / 24)
-    assert np.max(np.abs(ts["position"].values)) < np.arcsin((25 - 3.5**2) / 24)
+    assert s["end_stops"]["end_stop_contacts"] == 0
+    assert np.max(np.abs(ts["position"].values)) < s["end_stops"]["upper"]
 
 
 def test_units_of_the_hinge_dof(hydraulic, linear):
