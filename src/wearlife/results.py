@@ -143,6 +143,7 @@ SUMMARY_UNITS: dict[str, str] = {
     "hydro.stiffness": "N/m",
     "life.allowed_wear": "m",
     "life.hours": "h",
+    "seals.machine_life_hours": "h",
     "life.running_in_hours": "h",
     "life.seconds": "s",
     "life.sliding_speed_used": "m/s",

@@ -26,7 +26,7 @@ def print_summary(console: Console, err: Console, loaded: LoadedCase, result: Ca
     """Print the run's numbers, with the published column only for the published case."""
     rows = list(result.table)
     if not rows:
-        for section in ("hydro", "motion", "sliding", "wear", "life"):
+        for section in ("hydro", "motion", "sliding", "wear", "life", "seals"):
             for key, value in result.summary.get(section, {}).items():
                 if isinstance(value, float | int) and not isinstance(value, bool):
                     rows.append((f"{section}.{key}", value, None))
