@@ -253,6 +253,8 @@ def test_units_of_the_hinge_dof(hydraulic, linear):
         "rad",
         "N m",
     )
+    bodies, stroke = hydraulic.figures["bodies_motion"]().axes
+    assert (bodies.get_ylabel(), stroke.get_ylabel()) == ("position [rad]", "stroke [m]")
 
 
 def test_flap_figure_shows_angle_strokes_and_pressures(hydraulic, linear):

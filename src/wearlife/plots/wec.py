@@ -116,16 +116,20 @@ def velocity_spectrum(
 
 
 def bodies_motion(ds: xr.Dataset) -> Figure:
-    """Heave of every body (``position(body, time)``) and the PTO stroke vs time."""
+    """Motion of every body (``position(body, time)``) and the PTO stroke vs time.
+
+    The axes' units are the variables' own (``units``: m, or rad for a hinge angle).
+    """
     fig = Figure(figsize=(9, 5.5), layout="constrained")
     ax1, ax2 = fig.subplots(2, 1, sharex=True)
     t = ds["time"].values
     for name in ds["body"].values:
         ax1.plot(t, ds["position"].sel(body=name).values, lw=0.7, label=str(name))
-    ax1.set(ylabel="position [m]", title="bodies")
+    ax1.set(ylabel=f"position [{ds['position'].attrs.get('units', 'm')}]", title="bodies")
     ax1.legend()
     ax2.plot(t, ds["relative_position"].values, lw=0.7, color="tab:green")
-    ax2.set(xlabel="time [s]", ylabel="stroke x_a - x_b [m]", title="PTO stroke")
+    unit = ds["relative_position"].attrs.get("units", "m")
+    ax2.set(xlabel="time [s]", ylabel=f"stroke [{unit}]", title="PTO stroke")
     for ax in (ax1, ax2):
         ax.grid(alpha=0.3)
     return fig
