@@ -361,7 +361,9 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecBodiesCase) -> StateResu
     samples beyond the half stroke and the least oil in each accumulator, and with
     ``[end_stops]`` their contacts on the stroke (``end_stop_contacts``, ``end_stop_peak_force``,
     ``end_stop_max_impact_speed``, ``end_stop_dissipated_energy``;
-    :func:`wearlife.wec.large_motion.end_stop_contacts`).
+    :func:`wearlife.wec.large_motion.end_stop_contacts`), and in a machine of several seals
+    (two cylinders on a flap) each one's wear rate ``seal_wear_rate.<component>`` on its own
+    stroke (:func:`wearlife.reliability.long_term.seal_lives`).
     """
     if cfg.wear is None:
         raise InputError("wear", None, "a sweep needs a [wear] table (the seal's wear and life)")
