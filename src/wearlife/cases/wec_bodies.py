@@ -46,11 +46,17 @@ from wearlife.hydro.fit_quality import check_fits
 from wearlife.hydro.frequency_response import LinearPTO as FrequencyPTO
 from wearlife.hydro.frequency_response import frequency_response
 from wearlife.hydro.state_space import AUTO, RadiationStateSpaceMIMO
+from wearlife.plots import flap as plots_flap
 from wearlife.plots import pto as plots_pto
 from wearlife.plots import wec as plots_wec
 from wearlife.progress import task as progress_task
 from wearlife.reliability.long_term import StateResult, state_failure
-from wearlife.reliability.motion_life import MotionWearAnalysis, analyse_motion
+from wearlife.reliability.motion_life import (
+    SEAL_WEAR_RATE,
+    MotionWearAnalysis,
+    analyse_motion,
+    seals_summary,
+)
 from wearlife.results import CaseResult, annotate
 from wearlife.stats import moments
 from wearlife.tribology.seal_friction import mean_sealed_pressure
@@ -62,10 +68,19 @@ from wearlife.wec.end_stops import EndStopsComponent
 from wearlife.wec.forces import LinearPTO
 from wearlife.wec.hydraulic_pto import HydraulicPTO, accumulator_check
 from wearlife.wec.large_motion import end_stop_contacts, end_stop_summary
-from wearlife.wec.model import Excitation, WecMachine, WecResult, simulate
+from wearlife.wec.linkage_cylinder import LinkageCylinder
+from wearlife.wec.model import ROTATIONS, Excitation, WecMachine, WecResult, simulate
 from wearlife.wec.multibody import excitation_forces, multibody
 
-__all__ = ["KIND", "BodiesModel", "analyse_wear", "model_from_config", "run", "state_model"]
+__all__ = [
+    "KIND",
+    "BodiesModel",
+    "analyse_wear",
+    "model_from_config",
+    "run",
+    "seal_wear",
+    "state_model",
+]
 
 #: Pressure outputs of the hydraulic PTO: summary name -> output (and timeseries variable).
 PRESSURES = {
@@ -240,35 +255,58 @@ def _selection(sea_cfg: SeaStateSection, t: np.ndarray) -> tuple[np.ndarray, int
 
 
 def analyse_wear(
-    cfg: WecBodiesCase, sea_cfg: SeaStateSection, sim: WecResult, model: BodiesModel
+    cfg: WecBodiesCase,
+    sea_cfg: SeaStateSection,
+    sim: WecResult,
+    model: BodiesModel,
+    component: Any = None,
 ) -> MotionWearAnalysis:
-    """Sliding, contact pressure, wear and life of the seal on the PTO's relative motion.
+    """Sliding, contact pressure, wear and life of the seal on a PTO's relative motion.
 
-    A PTO with a seal (the hydraulic one) gives its normal force N(t) (the output tagged
-    ``seal_normal_force``), so with
+    ``component`` (default the case's PTO) with a seal (the hydraulic one) gives its normal
+    force N(t) (the output tagged ``seal_normal_force``), so with
     ``wear.contact_area`` the contact pressure is p(t) = N(t)/A_con; a linear PTO needs
     ``wear.contact_pressure`` or ``wear.normal_force``.
     """
-    pto = model.pto_component
+    pto = model.pto_component if component is None else component
     normal = sim.tagged("seal_normal_force", pto.name)
     return analyse_motion(
         sim.time,
-        _relative(model, sim, "position"),
+        _relative(model, sim, "position", pto),
         cfg.wear,
         AnalysisSection(window=_window(sea_cfg, sim.time), fit_interval=cfg.analysis.fit_interval),
         normal_force=sim.output(normal[0]) if normal else None,
-        velocity=_relative(model, sim, "velocity"),
+        velocity=_relative(model, sim, "velocity", pto),
     )
 
 
-def _relative(model: BodiesModel, sim: WecResult, what: str) -> np.ndarray:
-    """The PTO's stroke (or its rate) [m or m/s, rad or rad/s].
+def seal_wear(
+    cfg: WecBodiesCase,
+    sea_cfg: SeaStateSection,
+    sim: WecResult,
+    model: BodiesModel,
+    first: MotionWearAnalysis,
+) -> dict[str, MotionWearAnalysis]:
+    """The wear analysis of every component with a seal (an output tagged ``seal_normal_force``).
+
+    ``first`` is the case's PTO's (already computed); the others on their own strokes.
+    """
+    pto = model.pto_component
+    return {
+        c.name: first if c is pto else analyse_wear(cfg, sea_cfg, sim, model, c)
+        for c in model.machine.components
+        if sim.tagged("seal_normal_force", c.name)
+    }
+
+
+def _relative(model: BodiesModel, sim: WecResult, what: str, component: Any = None) -> np.ndarray:
+    """A PTO's stroke (or its rate) [m or m/s, rad or rad/s]; default the case's PTO.
 
     Its output tagged ``stroke`` / ``stroke_velocity`` where it has one (a cylinder on a
     linkage: the cylinder's stroke s(θ)), else x_a - x_b (v_a - v_b) of its mount; b = fixed:
     x_a.
     """
-    pto = model.pto_component
+    pto = model.pto_component if component is None else component
     tagged = sim.tagged("stroke" if what == "position" else "stroke_velocity", pto.name)
     if tagged:
         return sim.output(tagged[0])
@@ -276,6 +314,18 @@ def _relative(model: BodiesModel, sim: WecResult, what: str) -> np.ndarray:
     if pto.other is not None:
         value = value - sim.output(f"{pto.other}.{what}")
     return value
+
+
+def _stops_motion(model: BodiesModel, sim: WecResult) -> tuple[np.ndarray, np.ndarray] | None:
+    """(position, velocity) of the end stops' own mount, x_a - x_b (None without stops).
+
+    The PTO's stroke for the ``[pto]`` form; a stops component on a flap's hinge DOF sees the
+    angle θ [rad] and its rate, not a cylinder's stroke.
+    """
+    stops = next((c for c in model.machine.components if isinstance(c, EndStopsComponent)), None)
+    if stops is None:
+        return None
+    return tuple(_relative(model, sim, what, stops) for what in ("position", "velocity"))
 
 
 def _stroke_check(cfg: WecBodiesCase, model: BodiesModel, xr_: np.ndarray) -> dict[str, float]:
@@ -311,7 +361,9 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecBodiesCase) -> StateResu
     samples beyond the half stroke and the least oil in each accumulator, and with
     ``[end_stops]`` their contacts on the stroke (``end_stop_contacts``, ``end_stop_peak_force``,
     ``end_stop_max_impact_speed``, ``end_stop_dissipated_energy``;
-    :func:`wearlife.wec.large_motion.end_stop_contacts`).
+    :func:`wearlife.wec.large_motion.end_stop_contacts`), and in a machine of several seals
+    (two cylinders on a flap) each one's wear rate ``seal_wear_rate.<component>`` on its own
+    stroke (:func:`wearlife.reliability.long_term.seal_lives`).
     """
     if cfg.wear is None:
         raise InputError("wear", None, "a sweep needs a [wear] table (the seal's wear and life)")
@@ -329,6 +381,7 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecBodiesCase) -> StateResu
         dp = sim.output(dp_name[0])[sel]
         sealed = mean_sealed_pressure(dp, model.pto.seal.pressure_regularisation)
     result = wear.state_result(mean_sealed_pressure=sealed)
+    seals = seal_wear(cfg, sea_cfg, sim, model, wear)
     xr_ = _relative(model, sim, "position")
     stroke = xr_[sel]
     budget = sim.energy_balance(i0, i1)
@@ -340,12 +393,10 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecBodiesCase) -> StateResu
         "stroke_max_abs": float(np.max(np.abs(stroke))),
         "generator_mean_power": budget["generator"] / span,
         "energy_residual": budget["relative_residual"],
-        **end_stop_contacts(
-            sim,
-            model.stops,
-            (xr_, _relative(model, sim, "velocity")),
-        ),
+        **end_stop_contacts(sim, model.stops, _stops_motion(model, sim)),
     }
+    if len(seals) > 1:
+        extras |= {SEAL_WEAR_RATE + name: a.life.wear_rate for name, a in seals.items()}
     if model.pto is not None:
         extras["beyond_half_stroke_fraction"] = _stroke_check(cfg, model, stroke)[
             "beyond_half_stroke_fraction"
@@ -380,6 +431,10 @@ def run(loaded: LoadedCase) -> CaseResult:
     pto_force = response.output(response.tagged("pto_force", pto.name)[0])
     power = response.output(response.tagged("absorbed_power", pto.name)[0])
     force_name = "PTO force f on the relative motion (+f on the first body, -f on the second)"
+    linkage = isinstance(pto, LinkageCylinder)
+    rotational = () if mode not in ROTATIONS else ("position", "velocity", "excitation_force")
+    if rotational and not linkage:  # a rotary PTO on the hinge: its stroke is the angle
+        rotational += ("relative_position", "relative_velocity", "pto_force")
     extra_vars = {}
     if hydraulic:
         extra_vars = {
@@ -409,7 +464,17 @@ def run(loaded: LoadedCase) -> CaseResult:
             "velocity": f"{mode} velocity of each body",
             "excitation_force": f"wave excitation force on each body, {mode}",
             "pto_force": force_name,
+            **(
+                {
+                    "relative_position": f"stroke s(θ) of {pto.name} on the linkage",
+                    "relative_velocity": f"stroke rate of {pto.name} (its seals' sliding)",
+                    "pto_force": f"axial force of {pto.name}",
+                }
+                if linkage
+                else {}
+            ),
         },
+        rotational=rotational,
         case_kind=KIND,
         case_name=cfg.case.name,
     )
@@ -464,7 +529,7 @@ def run(loaded: LoadedCase) -> CaseResult:
             "wave_elevation": moments(eta[sel], with_cov=False),
         },
         "energy_balance": _energy(response, i0, i1),
-        **end_stop_summary(response, model.stops, (xr_, vr)),
+        **end_stop_summary(response, model.stops, _stops_motion(model, response)),
     }
     if hydraulic:
         summary["oil_conservation"] = _oil(response, model)
@@ -502,9 +567,14 @@ def run(loaded: LoadedCase) -> CaseResult:
     }
     if hydraulic:
         figures["pressures"] = lambda: plots_pto.pressures(timeseries)
+    if plots_flap.cylinder_names(response):
+        figures["flap_cylinders"] = lambda: plots_flap.flap_and_cylinders(response, pto.dof)
     if cfg.wear is not None:
         wear = analyse_wear(cfg, sea_cfg, response, model)
         summary.update(wear.summary())
+        seals = seal_wear(cfg, sea_cfg, response, model, wear)
+        if seals:
+            summary["seals"] = seals_summary(seals)
         datasets["wear"] = wear.timeseries
         figures.update(wear.figures())
     return CaseResult(summary=summary, datasets=datasets, figures=figures)
@@ -540,6 +610,8 @@ def _energy(response: WecResult, i0: int, i1: int) -> dict:
         "absorbed_mean_power": window["input"] / span,
         "generator_mean_power": window["generator"] / span,
         "losses_mean_power_by_element": {k: v / span for k, v in window["losses"].items()},
+        "stored_mean_power_by_store": {k: v / span for k, v in window["stored_change"].items()},
+        "useful_mean_power_by_element": {k: v / span for k, v in window["useful"].items()},
         "window_relative_residual": window["relative_residual"],
     }
 
