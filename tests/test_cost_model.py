@@ -23,6 +23,7 @@ from wearlife.wec.end_stops import EndStopsComponent
 from wearlife.wec.forces import LinearPTO, QuadraticDrag
 from wearlife.wec.hydraulic_pto import HYDRAULIC_STEP, HydraulicPTO
 from wearlife.wec.linear_generator import LinearGenerator
+from wearlife.wec.linkage_cylinder import LinkageCylinder
 from wearlife.wec.model import WecMachine, simulate
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -74,7 +75,9 @@ def test_two_hydraulic_cylinders_cost_two_circuits():
     cfg = load_case(ROOT / "examples" / "oswec_hydraulic.toml").config
     steps = cfg.sea_state.duration / cfg.solver.dt
     parts = guards.machine_parts(cfg)
-    assert len(parts) == 2 and guards.machine_dofs(cfg) == 1
+    # two cylinders on the linkage and the hinge stops (state-free: no share of the step)
+    assert sum(part is LinkageCylinder for part in parts) == 2 and guards.machine_dofs(cfg) == 1
+    assert all(part.cost.step == 0.0 for part in parts if part is not LinkageCylinder)
     per_step = _step_seconds(cfg) / steps
     assert per_step == pytest.approx(guards.SECONDS_PER_DOF_STEP * (1 + 2 * HYDRAULIC_STEP))
 
