@@ -157,13 +157,23 @@ def layer_violations(edges: list[Import]) -> list[str]:
     return bad
 
 
+#: The one WEC runner: the pipeline the WEC case kinds share, which each of them imports.
+RUNNER = f"{ROOT}.cases.machine"
+
+
 def case_module_imports(edges: list[Import]) -> list[str]:
-    """Imports of one case module by another (the registry in ``cases/__init__`` excepted)."""
+    """Imports of one case module by another (the registry in ``cases/__init__`` excepted).
+
+    Every case module may import the one runner (:data:`RUNNER`); the runner imports no case.
+    """
     prefix = f"{ROOT}.cases."
     return [
         f"{e.module}:{e.line} imports {e.target}"
         for e in edges
-        if e.module.startswith(prefix) and e.target.startswith(prefix) and e.module != e.target
+        if e.module.startswith(prefix)
+        and e.target.startswith(prefix)
+        and e.module != e.target
+        and e.target != RUNNER
     ]
 
 
@@ -231,6 +241,13 @@ def test_no_case_module_imports_another(graph):
 def test_a_case_module_importing_another_fails_the_check(tmp_path, graph):
     edges = import_graph(_tree_with(tmp_path, {"cases/_probe.py": "from .wec import run\n"}))
     assert case_module_imports(edges) == ["wearlife.cases._probe:1 imports wearlife.cases.wec"]
+
+
+def test_the_runner_importing_a_case_module_fails_the_check(tmp_path, graph):
+    probe = "from .wec import run\n"
+    text = (SRC / "cases" / "machine.py").read_text(encoding="utf-8") + probe
+    edges = import_graph(_tree_with(tmp_path, {"cases/machine.py": text}))
+    assert [m for m in case_module_imports(edges) if m.endswith("imports wearlife.cases.wec")]
 
 
 def test_physics_imports_no_plots_schemas_or_cli(graph):

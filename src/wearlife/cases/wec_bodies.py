@@ -30,11 +30,24 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+from wearlife.cases.machine import (
+    MachineCase,
+    accumulators,
+    end_stop_extras,
+    end_stops,
+    energy_balance,
+    hydraulic_columns,
+    oil_conservation,
+    pressures,
+    run_machine,
+    seal_summary,
+    tagged_figures,
+)
+from wearlife.cases.machine import analyse_wear as analyse_machine_wear
 from wearlife.config import LoadedCase
 from wearlife.config.bodies import FIXED, HydroBodiesSection, bodies_dataset
 from wearlife.config.components import build_components
 from wearlife.config.paths import case_file_path
-from wearlife.config.record import AnalysisSection
 from wearlife.config.wec import pto_from_config, swept_sea_state
 from wearlife.config.wec_bodies import KIND, WecBodiesCase
 from wearlife.config.wec_linear import SeaStateSection
@@ -46,11 +59,8 @@ from wearlife.hydro.fit_quality import check_fits
 from wearlife.hydro.frequency_response import LinearPTO as FrequencyPTO
 from wearlife.hydro.frequency_response import frequency_response
 from wearlife.hydro.state_space import AUTO, RadiationStateSpaceMIMO
-from wearlife.plots import pto as plots_pto
 from wearlife.plots import wec as plots_wec
-from wearlife.progress import task as progress_task
 from wearlife.reliability.long_term import StateResult, state_failure
-from wearlife.reliability.motion_life import MotionWearAnalysis, analyse_motion
 from wearlife.results import CaseResult, annotate
 from wearlife.stats import moments
 from wearlife.tribology.seal_friction import mean_sealed_pressure
@@ -60,20 +70,11 @@ from wearlife.waves.synthesis import WaveComponents, warn_if_repeating
 from wearlife.wec.component import pto_component
 from wearlife.wec.end_stops import EndStopsComponent
 from wearlife.wec.forces import LinearPTO
-from wearlife.wec.hydraulic_pto import HydraulicPTO, accumulator_check
-from wearlife.wec.large_motion import end_stop_contacts, end_stop_summary
-from wearlife.wec.model import Excitation, WecMachine, WecResult, simulate
+from wearlife.wec.hydraulic_pto import HydraulicPTO
+from wearlife.wec.model import Excitation, WecMachine
 from wearlife.wec.multibody import excitation_forces, multibody
 
-__all__ = ["KIND", "BodiesModel", "analyse_wear", "model_from_config", "run", "state_model"]
-
-#: Pressure outputs of the hydraulic PTO: summary name -> output (and timeseries variable).
-PRESSURES = {
-    "chamber_a": "pressure_a",
-    "chamber_b": "pressure_b",
-    "high_pressure": "pressure_hp",
-    "low_pressure": "pressure_lp",
-}
+__all__ = ["KIND", "BodiesModel", "machine_case", "model_from_config", "run", "state_model"]
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -212,73 +213,21 @@ def _hydrodynamics(
     return ds, masses, body, rad
 
 
-def simulate_model(cfg: WecBodiesCase, model: BodiesModel, duration: float) -> WecResult:
-    """Run a built ``model`` of ``cfg`` for ``duration`` [s], with a progress bar if one is set.
-
-    Always the chunked integration (a progress callback, even when nobody listens): chunk
-    boundaries change the last bits, so ``wearlife run`` and a sweep state chunk alike.
-    """
-    with progress_task(f"simulating {duration:g} s of sea", total=1.0) as update:
-        return simulate(
-            model.machine,
-            duration=duration,
-            dt=cfg.solver.dt,
-            output_dt=cfg.solver.output_dt,
-            progress=update,
-        )
-
-
-def _window(sea_cfg: SeaStateSection, t: np.ndarray) -> tuple[float, float]:
-    return sea_cfg.stats_window or (float(t[0]), float(t[-1]))
-
-
-def _selection(sea_cfg: SeaStateSection, t: np.ndarray) -> tuple[np.ndarray, int, int]:
-    """Samples of the statistics window (mask) and its first and last index."""
-    window = _window(sea_cfg, t)
-    sel = (t >= window[0]) & (t <= window[1])
-    return sel, int(np.argmax(sel)), int(len(sel) - 1 - np.argmax(sel[::-1]))
-
-
-def analyse_wear(
-    cfg: WecBodiesCase, sea_cfg: SeaStateSection, sim: WecResult, model: BodiesModel
-) -> MotionWearAnalysis:
-    """Sliding, contact pressure, wear and life of the seal on the PTO's relative motion.
-
-    A PTO with a seal (the hydraulic one) gives its normal force N(t) (the output tagged
-    ``seal_normal_force``), so with
-    ``wear.contact_area`` the contact pressure is p(t) = N(t)/A_con; a linear PTO needs
-    ``wear.contact_pressure`` or ``wear.normal_force``.
-    """
-    pto = model.pto_component
-    normal = sim.tagged("seal_normal_force", pto.name)
-    return analyse_motion(
-        sim.time,
-        _relative(model, sim, "position"),
-        cfg.wear,
-        AnalysisSection(window=_window(sea_cfg, sim.time), fit_interval=cfg.analysis.fit_interval),
-        normal_force=sim.output(normal[0]) if normal else None,
-        velocity=_relative(model, sim, "velocity"),
+def machine_case(cfg: WecBodiesCase, model: BodiesModel, sea_cfg: SeaStateSection) -> MachineCase:
+    """The built ``model`` of ``cfg`` in the sea ``sea_cfg`` as the one runner's input."""
+    return MachineCase(
+        machine=model.machine,
+        sea=model.sea,
+        sea_state=sea_cfg,
+        duration=sea_cfg.duration,
+        dt=cfg.solver.dt,
+        output_dt=cfg.solver.output_dt,
+        wear=cfg.wear,
+        fit_interval=cfg.analysis.fit_interval,
     )
 
 
-def _relative(model: BodiesModel, sim: WecResult, what: str) -> np.ndarray:
-    """The PTO's stroke (or its rate) [m or m/s, rad or rad/s].
-
-    Its output tagged ``stroke`` / ``stroke_velocity`` where it has one (a cylinder on a
-    linkage: the cylinder's stroke s(θ)), else x_a - x_b (v_a - v_b) of its mount; b = fixed:
-    x_a.
-    """
-    pto = model.pto_component
-    tagged = sim.tagged("stroke" if what == "position" else "stroke_velocity", pto.name)
-    if tagged:
-        return sim.output(tagged[0])
-    value = sim.output(f"{pto.dof}.{what}")
-    if pto.other is not None:
-        value = value - sim.output(f"{pto.other}.{what}")
-    return value
-
-
-def _stroke_check(cfg: WecBodiesCase, model: BodiesModel, xr_: np.ndarray) -> dict[str, float]:
+def _stroke_check(model: BodiesModel, xr_: np.ndarray) -> dict[str, float]:
     """Largest stroke and the fraction of samples beyond the hydraulic cylinder's half stroke.
 
     Beyond +/- stroke/2 the cylinder's chamber is its dead volume only, so a run that gets
@@ -318,40 +267,34 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecBodiesCase) -> StateResu
     sea_cfg = swept_sea_state(cfg.sea_state, cfg.long_term, sea_state, seed)
     try:
         model = model_from_config(cfg, sea_cfg)
-        sim = simulate_model(cfg, model, sea_cfg.duration)
+        run = run_machine(machine_case(cfg, model, sea_cfg))
     except SimulationError as exc:
         raise state_failure(sea_state, seed, exc) from exc
-    wear = analyse_wear(cfg, sea_cfg, sim, model)
-    sel, i0, i1 = _selection(sea_cfg, sim.time)
+    sim, sel = run.sim, run.window.sel
+    wear = analyse_machine_wear(run)
     sealed = 0.0
-    dp_name = sim.tagged("sealed_pressure", model.pto_component.name)
+    dp_name = sim.tagged("sealed_pressure", run.pto.name)
     if dp_name and model.pto is not None:
         dp = sim.output(dp_name[0])[sel]
         sealed = mean_sealed_pressure(dp, model.pto.seal.pressure_regularisation)
     result = wear.state_result(mean_sealed_pressure=sealed)
-    xr_ = _relative(model, sim, "position")
-    stroke = xr_[sel]
-    budget = sim.energy_balance(i0, i1)
-    span = float(sim.time[i1] - sim.time[i0])
+    stroke = run.stroke[sel]
+    energy = energy_balance(run)
     extras = {
         **result.extras,
         "period_simulated": sea_cfg.Tp if sea_cfg.spectrum == "jonswap" else sea_cfg.T2,
         "stroke_std": float(np.std(stroke)),
         "stroke_max_abs": float(np.max(np.abs(stroke))),
-        "generator_mean_power": budget["generator"] / span,
-        "energy_residual": budget["relative_residual"],
-        **end_stop_contacts(
-            sim,
-            model.stops,
-            (xr_, _relative(model, sim, "velocity")),
-        ),
+        "generator_mean_power": energy["generator_mean_power"],
+        "energy_residual": energy["window_relative_residual"],
+        **end_stop_extras(run),
     }
     if model.pto is not None:
-        extras["beyond_half_stroke_fraction"] = _stroke_check(cfg, model, stroke)[
+        extras["beyond_half_stroke_fraction"] = _stroke_check(model, stroke)[
             "beyond_half_stroke_fraction"
         ]
-        extras |= accumulator_check(sim, model.pto, model.pto_component.name)
-        extras["oil_relative_change"] = _oil(sim, model)["relative_change"]
+        extras |= accumulators(run) or {}
+        extras["oil_relative_change"] = oil_conservation(run)["relative_change"]
     return replace(result, extras=extras)
 
 
@@ -363,30 +306,20 @@ def run(loaded: LoadedCase) -> CaseResult:
     sea, ds, masses, dofs = model.sea, model.dataset, model.masses, model.dofs
     if sea is not None:
         warn_if_repeating(sea, sea_cfg.duration)
-    response = simulate_model(cfg, model, sea_cfg.duration)
-    pto = model.pto_component
-    hydraulic = model.pto is not None
+    machine = run_machine(machine_case(cfg, model, sea_cfg))
+    response, pto, sel = machine.sim, machine.pto, machine.window.sel
     mode = split_dof(pto.dof)[1]
     t = response.time
     eta = np.zeros_like(t) if sea is None else sea.elevation(t) * ramp_factor(t, sea_cfg.ramp)
-    window = _window(sea_cfg, t)
-    sel, i0, i1 = _selection(sea_cfg, t)
+    window = machine.window.span
     names = [bb.name for bb in cfg.bodies]
     heave = [dof_name(n, mode) for n in names]
     pos = np.stack([response.output(f"{d}.position") for d in heave])
     vel = np.stack([response.output(f"{d}.velocity") for d in heave])
-    xr_ = _relative(model, response, "position")
-    vr = _relative(model, response, "velocity")
+    xr_, vr = machine.stroke, machine.stroke_velocity
     pto_force = response.output(response.tagged("pto_force", pto.name)[0])
     power = response.output(response.tagged("absorbed_power", pto.name)[0])
     force_name = "PTO force f on the relative motion (+f on the first body, -f on the second)"
-    extra_vars = {}
-    if hydraulic:
-        extra_vars = {
-            **{col: ("time", response.output(f"{pto.name}.{col}")) for col in PRESSURES.values()},
-            "normal_force": ("time", response.output(f"{pto.name}.normal_force")),
-            "seal_friction_force": ("time", response.output(f"{pto.name}.friction_force")),
-        }
     timeseries = annotate(
         xr.Dataset(
             {
@@ -400,7 +333,7 @@ def run(loaded: LoadedCase) -> CaseResult:
                 "relative_position": ("time", xr_),
                 "relative_velocity": ("time", vr),
                 "pto_force": ("time", pto_force),
-                **extra_vars,
+                **hydraulic_columns(machine),
             },
             coords={"time": t, "body": names},
         ),
@@ -459,30 +392,20 @@ def run(loaded: LoadedCase) -> CaseResult:
                 "position": moments(xr_[sel], with_cov=False),
                 "velocity": moments(vr[sel], with_cov=False),
             },
-            "stroke": _stroke_check(cfg, model, xr_),
+            "stroke": _stroke_check(model, xr_),
             "pto_power_mean": float(np.mean(power[steady])),
             "wave_elevation": moments(eta[sel], with_cov=False),
         },
-        "energy_balance": _energy(response, i0, i1),
-        **end_stop_summary(response, model.stops, (xr_, vr)),
+        "energy_balance": energy_balance(machine),
+        **end_stops(machine),
     }
-    if hydraulic:
-        summary["oil_conservation"] = _oil(response, model)
-        summary["accumulators"] = accumulator_check(response, model.pto, pto.name)
-        summary["pressures"] = {
-            name: _pick(
-                moments(response.output(f"{pto.name}.{col}")[sel]), "mean", "std", "min", "max"
-            )
-            for name, col in PRESSURES.items()
-        }
-        summary["seal"] = {
-            "normal_force": _pick(
-                moments(response.output(f"{pto.name}.normal_force")[sel]), "mean", "std", "max"
-            ),
-            "friction_force_abs_mean": float(
-                np.mean(np.abs(response.output(f"{pto.name}.friction_force")[sel]))
-            ),
-        }
+    hydraulic = {
+        "oil_conservation": oil_conservation(machine),
+        "accumulators": accumulators(machine),
+        "pressures": pressures(machine) or None,
+        "seal": seal_summary(machine),
+    }
+    summary |= {k: v for k, v in hydraulic.items() if v is not None}
     if regular:
         ts = t[steady]
         summary["motion"]["steady"] = {
@@ -499,53 +422,14 @@ def run(loaded: LoadedCase) -> CaseResult:
     figures = {
         "wave_elevation": lambda: plots_wec.wave_elevation(timeseries),
         "bodies_motion": lambda: plots_wec.bodies_motion(timeseries),
+        **tagged_figures(machine, timeseries),
     }
-    if hydraulic:
-        figures["pressures"] = lambda: plots_pto.pressures(timeseries)
-    if cfg.wear is not None:
-        wear = analyse_wear(cfg, sea_cfg, response, model)
+    wear = analyse_machine_wear(machine)
+    if wear is not None:
         summary.update(wear.summary())
         datasets["wear"] = wear.timeseries
         figures.update(wear.figures())
     return CaseResult(summary=summary, datasets=datasets, figures=figures)
-
-
-def _oil(response: WecResult, model: BodiesModel) -> dict:
-    """Largest relative change of the oil volume of each hydraulic circuit, and of all [-]."""
-    by = {}
-    for c in model.machine.components:
-        if any(o.name == "oil_volume" for o in c.outputs):
-            oil = response.output(f"{c.name}.oil_volume")
-            by[c.name] = float(np.max(np.abs(oil / oil[0] - 1)))
-    return {"relative_change": max(by.values()), "by_component": by}
-
-
-def _energy(response: WecResult, i0: int, i1: int) -> dict:
-    """Energy budget of the whole run [J] and mean powers over samples i0..i1 [W].
-
-    Residual = absorbed wave energy - generator (useful) - losses - change of stored energy
-    (bodies, radiation, oil, gas, shaft); the losses are listed by element.
-    """
-    whole = response.energy_balance()
-    window = response.energy_balance(i0, i1)
-    span = float(response.time[i1] - response.time[i0])
-    return {
-        "input_J": whole["input"],
-        "pto_J": whole["generator"],
-        "losses_J": whole["losses"],
-        "stored_change_J": sum(whole["stored_change"].values()),
-        "stored_change_by_store_J": whole["stored_change"],
-        "relative_residual": whole["relative_residual"],
-        "window_s": [float(response.time[i0]), float(response.time[i1])],
-        "absorbed_mean_power": window["input"] / span,
-        "generator_mean_power": window["generator"] / span,
-        "losses_mean_power_by_element": {k: v / span for k, v in window["losses"].items()},
-        "window_relative_residual": window["relative_residual"],
-    }
-
-
-def _pick(stats: dict[str, float], *keys: str) -> dict[str, float]:
-    return {k: stats[k] for k in keys if k in stats}
 
 
 def _whole_periods(t: np.ndarray, sel: np.ndarray, period: float) -> np.ndarray:
