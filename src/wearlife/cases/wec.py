@@ -3,10 +3,10 @@
 sea state -> random-phase harmonics -> excitation force (shipped hemisphere table) ->
 Cummins body (state-space radiation) + the machine's components (:func:`machine_components`:
 the ``[pto]``, ``[buoy]`` drag and ``[end_stops]`` tables translated to a component list) and
-latching on the one WEC kernel and solver (:mod:`wearlife.wec.model`) -> motion statistics,
-spectra, energy budget and the seal normal force -> sliding, wear and life via
-:func:`wearlife.reliability.motion_life.analyse_motion`. Every output the runner reports is
-found by its tag (:data:`wearlife.wec.component.TAGS`), not by component name.
+latching, run by the one WEC runner (:mod:`wearlife.cases.machine`: simulation, statistics
+window, energy budget, seal wear and life, oil, accumulators, pressures, end stops, every
+output found by its tag) -> this kind's own part: the statistics, spectra and the comparison
+with Yang, Hals & Moan's Table 1 (:data:`PAPER_TABLE1`).
 
 :func:`simulate_sea_state` is that chain without files or plots; :func:`state_model` runs it in
 one sea state of a scatter diagram for ``wearlife sweep`` (registered in
@@ -15,14 +15,27 @@ one sea state of a scatter diagram for ``wearlife sweep`` (registered in
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 import numpy as np
 import xarray as xr
 
+from wearlife.cases.machine import (
+    MachineCase,
+    MachineRun,
+    accumulators,
+    analyse_wear,
+    end_stop_extras,
+    end_stops,
+    hydraulic_columns,
+    mean_powers,
+    oil_conservation,
+    pressures,
+    run_machine,
+    tagged_figures,
+    window_energy,
+)
 from wearlife.config import LoadedCase
-from wearlife.config.record import AnalysisSection
 from wearlife.config.wec import KIND, WecCase, pto_from_config, swept_sea_state
 from wearlife.config.wec_linear import SeaStateSection
 from wearlife.config.wec_settings import StateControl, state_controls
@@ -36,10 +49,8 @@ from wearlife.hydro.coefficients import HeaveCoefficients
 from wearlife.hydro.state_space import RadiationStateSpace
 from wearlife.plots import pto as plots_pto
 from wearlife.plots import wec as plots_wec
-from wearlife.progress import task as progress_task
 from wearlife.reliability.extremes import peak_extras, stop_extras
 from wearlife.reliability.long_term import StateResult, state_failure
-from wearlife.reliability.motion_life import MotionWearAnalysis, analyse_motion
 from wearlife.results import HEAVE_LONG_NAMES, CaseResult, annotate
 from wearlife.stats import moments
 from wearlife.tribology.seal_friction import mean_sealed_pressure as mean_sealed_pressure_of
@@ -51,22 +62,20 @@ from wearlife.wear.cycles import select_window
 from wearlife.wec.body import Body
 from wearlife.wec.component import pto_component
 from wearlife.wec.forces import QuadraticDrag
-from wearlife.wec.hydraulic_pto import HydraulicPTO, accumulator_check
+from wearlife.wec.hydraulic_pto import HydraulicPTO
 from wearlife.wec.large_motion import (
-    end_stop_contacts,
-    end_stop_summary,
     end_stops_of,
     large_motion_components,
 )
 from wearlife.wec.latching import LatchController
-from wearlife.wec.model import Excitation, WecMachine, WecResult, simulate
+from wearlife.wec.model import Excitation, WecMachine, WecResult
 
 __all__ = [
     "KIND",
     "PAPER_TABLE1",
     "WecModel",
     "WecRun",
-    "analyse_wear",
+    "machine_case",
     "machine_components",
     "mean_sealed_pressure",
     "model_from_config",
@@ -126,10 +135,15 @@ class WecModel:
 
 @dataclass(frozen=True, kw_only=True)
 class WecRun:
-    """One simulated sea state: the model built for it and the coupled run."""
+    """One simulated sea state: the model built for it and the coupled run (the one runner's)."""
 
     model: WecModel
-    sim: WecResult
+    machine: MachineRun
+
+    @property
+    def sim(self) -> WecResult:
+        """The coupled run."""
+        return self.machine.sim
 
     @property
     def sea(self) -> WaveComponents:
@@ -212,83 +226,44 @@ def machine_components(
     )
 
 
-def simulate_sea_state(
-    cfg: WecCase,
-    sea_cfg: SeaStateSection,
-    *,
-    progress: Callable[[float], None] | None = None,
-) -> WecRun:
-    """Build the model of ``cfg`` for the sea ``sea_cfg`` and simulate it (writes nothing)."""
-    return simulate_model(cfg, model_from_config(cfg, sea_cfg), sea_cfg.duration, progress=progress)
-
-
-def simulate_model(
-    cfg: WecCase,
-    model: WecModel,
-    duration: float,
-    *,
-    progress: Callable[[float], None] | None = None,
-) -> WecRun:
-    """Simulate a built ``model`` of ``cfg`` for ``duration`` [s] (writes nothing).
-
-    ``run`` (one sea state, model built first so its sea is checked before the run) and
-    :func:`simulate_sea_state` (sweeps, via :func:`state_model`) both use it.
-    """
-    sim = simulate(
-        model.machine,
+def machine_case(cfg: WecCase, model: WecModel, sea_cfg: SeaStateSection, duration: float):
+    """The built ``model`` of ``cfg`` in the sea ``sea_cfg`` as the one runner's input."""
+    return MachineCase(
+        machine=model.machine,
+        sea=model.sea,
+        sea_state=sea_cfg,
         duration=duration,
         dt=cfg.solver.dt,
         output_dt=cfg.solver.output_dt,
         tolerance=cfg.solver.newton_tolerance,
         initial_position=cfg.buoy.initial_position,
         initial_velocity=cfg.buoy.initial_velocity,
-        # always the chunked integration: chunk boundaries change the last bits (~1e-9 of the
-        # life), so a run with a progress bar and a sweep state without one must chunk alike
-        progress=progress if progress is not None else _no_progress,
+        wear=cfg.wear,
+        fit_interval=cfg.analysis.fit_interval,
     )
-    return WecRun(model=model, sim=sim)
 
 
-def _no_progress(done: float) -> None:
-    """Progress callback of a run without a progress bar."""
+def simulate_sea_state(cfg: WecCase, sea_cfg: SeaStateSection) -> WecRun:
+    """Build the model of ``cfg`` for the sea ``sea_cfg`` and simulate it (writes nothing)."""
+    return simulate_model(cfg, model_from_config(cfg, sea_cfg), sea_cfg.duration, sea_cfg)
+
+
+def simulate_model(
+    cfg: WecCase, model: WecModel, duration: float, sea_cfg: SeaStateSection | None = None
+) -> WecRun:
+    """Simulate a built ``model`` of ``cfg`` for ``duration`` [s] on the one runner.
+
+    ``sea_cfg`` (default the case's ``[sea_state]``) gives the statistics window. ``run``
+    (one sea state, model built first so its sea is checked before the run) and
+    :func:`simulate_sea_state` (sweeps, via :func:`state_model`) both use it; both integrate
+    in chunks (:func:`wearlife.cases.machine.simulate_case`).
+    """
+    sea_cfg = cfg.sea_state if sea_cfg is None else sea_cfg
+    return WecRun(model=model, machine=run_machine(machine_case(cfg, model, sea_cfg, duration)))
 
 
 def _window(sea_cfg: SeaStateSection, t: np.ndarray) -> tuple[float, float]:
     return sea_cfg.stats_window or (float(t[0]), float(t[-1]))
-
-
-def _window_ends(sel: np.ndarray) -> tuple[int, int]:
-    """First and last sample index of a statistics-window mask."""
-    return int(np.argmax(sel)), int(len(sel) - 1 - np.argmax(sel[::-1]))
-
-
-def mean_powers(sea_cfg: SeaStateSection, sim: WecResult) -> dict[str, float]:
-    """Mean absorbed and generator power [W] over the statistics window.
-
-    The energy balance of the run (:meth:`wearlife.wec.model.WecResult.energy_balance`) over
-    the window divided by its span, as ``wearlife run``'s ``energy`` table.
-    """
-    t = sim.time
-    window = _window(sea_cfg, t)
-    i0, i1 = _window_ends((t >= window[0]) & (t <= window[1]))
-    budget = sim.energy_balance(i0, i1)
-    span = float(t[i1] - t[i0])
-    return {
-        "absorbed_mean_power": budget["input"] / span,
-        "generator_mean_power": budget["generator"] / span,
-    }
-
-
-def analyse_wear(cfg: WecCase, sea_cfg: SeaStateSection, sim: WecResult) -> MotionWearAnalysis:
-    """Sliding, contact pressure p(t) = N(t)/A (or the given p), wear and life of a run."""
-    return analyse_motion(
-        sim.time,
-        sim.position,
-        cfg.wear,
-        AnalysisSection(window=_window(sea_cfg, sim.time), fit_interval=cfg.analysis.fit_interval),
-        normal_force=sim.by_tag("seal_normal_force"),
-        velocity=sim.velocity,
-    )
 
 
 def mean_sealed_pressure(cfg: WecCase, sea_cfg: SeaStateSection, sim: WecResult) -> float:
@@ -334,9 +309,8 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecCase) -> StateResult:
         wec = simulate_sea_state(cfg, sea_cfg)
     except SimulationError as exc:
         raise state_failure(sea_state, seed, exc) from exc
-    sim = wec.sim
-    stops = end_stops_of(cfg.end_stops, 0.5 * cfg.pto.cylinder.stroke)
-    wear = analyse_wear(cfg, sea_cfg, sim)
+    sim, stops = wec.sim, wec.machine.stops
+    wear = analyse_wear(wec.machine)
     result = wear.state_result(mean_sealed_pressure=mean_sealed_pressure(cfg, sea_cfg, sim))
     extras = {
         **result.extras,
@@ -348,10 +322,11 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecCase) -> StateResult:
             np.mean(sim.clamped[select_window(sim.time, _window(sea_cfg, sim.time))])
         ),
         "fallback_steps": float(sim.fallback_steps),
-        **_residual_extras(sim, sea_cfg),
-        **mean_powers(sea_cfg, sim),
+        "energy_residual": window_energy(wec.machine)["balance_residual"],
+        "oil_relative_change": oil_conservation(wec.machine)["relative_change"],
+        **mean_powers(wec.machine),
         **({} if wec.model.control is None else wec.model.control.extras()),
-        **end_stop_contacts(sim, stops),
+        **end_stop_extras(wec.machine),
         **(
             {}
             if stops is None
@@ -359,23 +334,6 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecCase) -> StateResult:
         ),
     }
     return replace(result, extras=extras)
-
-
-def _residual_extras(sim: WecResult, sea_cfg: SeaStateSection) -> dict[str, float]:
-    """The solver residuals of a state's record, as ``wearlife run`` reports them.
-
-    ``energy_residual``: the relative energy-balance residual over the statistics window;
-    ``oil_relative_change``: max |V_oil(t) / V_oil(0) - 1| (:mod:`wearlife.residuals`).
-    """
-    t = sim.time
-    window = _window(sea_cfg, t)
-    sel = (t >= window[0]) & (t <= window[1])
-    i0, i1 = int(np.argmax(sel)), int(len(sel) - 1 - np.argmax(sel[::-1]))
-    oil = sim.by_tag("oil_volume")
-    return {
-        "energy_residual": float(sim.energy_balance(i0, i1)["relative_residual"]),
-        "oil_relative_change": float(np.max(np.abs(oil / oil[0] - 1.0))),
-    }
 
 
 def _peak_extras(
@@ -402,28 +360,22 @@ def run(loaded: LoadedCase) -> CaseResult:
     sea = model.sea
     if sea is not None:
         warn_if_repeating(sea, sea_cfg.duration)
-    with progress_task(f"simulating {sea_cfg.duration:g} s of sea", total=1.0) as update:
-        wec = simulate_model(cfg, model, sea_cfg.duration, progress=update)
+    wec = simulate_model(cfg, model, sea_cfg.duration, sea_cfg)
+    machine = wec.machine
     sim, pto, coeffs, rad, mass = wec.sim, wec.pto, wec.coeffs, wec.radiation, wec.mass
     used = model.config  # the case with this sea state's [control] settings
 
     t = sim.time
     eta = np.zeros_like(t) if sea is None else sea.elevation(t) * ramp_factor(t, sea_cfg.ramp)
-    window = _window(sea_cfg, t)
-    sel = (t >= window[0]) & (t <= window[1])
-    i0, i1 = _window_ends(sel)
+    sel = machine.window.sel
     omega_s, wave_s = record_spectrum(t[sel], eta[sel])
     _, motion_s = record_spectrum(t[sel], sim.position[sel])
     peaks = {"wave": spectral_peak(omega_s, wave_s), "motion": spectral_peak(omega_s, motion_s)}
 
-    wear = analyse_wear(cfg, sea_cfg, sim)
-    budget = sim.energy_balance(i0, i1)
-    span = float(t[i1] - t[i0])
-    name = model.pto_name
-    oil = sim.by_tag("oil_volume", name)
+    wear = analyse_wear(machine)
+    name = machine.pto.name
+    columns = hydraulic_columns(machine)
     normal_force = sim.by_tag("seal_normal_force", name)
-    chamber_a, chamber_b = (sim.output(k) for k in sim.tagged("chamber_pressure", name))
-    high, low = (sim.output(k) for k in sim.tagged("accumulator_pressure", name))
     summary = {
         "case": {"kind": KIND, "name": cfg.case.name, "file": str(loaded.path)},
         "sea_state": {
@@ -448,27 +400,11 @@ def run(loaded: LoadedCase) -> CaseResult:
             "wave_elevation": _pick(moments(eta[sel]), "mean", "std"),
         },
         "spectral_peaks": peaks,
-        "energy": {
-            "window_s": [float(t[i0]), float(t[i1])],
-            "absorbed_mean_power": budget["input"] / span,
-            "generator_mean_power": budget["generator"] / span,
-            "losses_mean_power": sum(budget["losses"].values()) / span,
-            "losses_mean_power_by_element": {k: v / span for k, v in budget["losses"].items()},
-            "stored_change": budget["stored_change"],
-            "balance_residual": budget["relative_residual"],
-        },
-        **end_stop_summary(sim, end_stops_of(cfg.end_stops, 0.5 * cfg.pto.cylinder.stroke)),
-        "oil_conservation": {"relative_change": float(np.max(np.abs(oil / oil[0] - 1.0)))},
-        "accumulators": accumulator_check(sim, pto, name),
-        "pressures": {
-            key: _pick(moments(p[sel]), "mean", "min", "max")
-            for key, p in (
-                ("chamber_a", chamber_a),
-                ("chamber_b", chamber_b),
-                ("high_pressure", high),
-                ("low_pressure", low),
-            )
-        },
+        "energy": window_energy(machine),
+        **end_stops(machine),
+        "oil_conservation": {"relative_change": oil_conservation(machine)["relative_change"]},
+        "accumulators": accumulators(machine),
+        "pressures": pressures(machine, ("mean", "min", "max")),
     }
     summary["paper_comparison"] = {
         key: {"wearlife": _lookup(summary, key), "paper": ref} for key, ref in PAPER_TABLE1.items()
@@ -479,15 +415,11 @@ def run(loaded: LoadedCase) -> CaseResult:
                 "wave_elevation": ("time", eta),
                 "position": ("time", sim.position),
                 "velocity": ("time", sim.velocity),
-                "normal_force": ("time", normal_force),
+                "normal_force": columns.pop("normal_force"),
                 "excitation_force": ("time", sim.output(f"{sim.dof}.excitation_force")),
                 "radiation_force": ("time", sim.output(f"{sim.dof}.radiation_force")),
                 "pto_force": ("time", sim.by_tag("pto_force", name)),
-                "seal_friction_force": ("time", sim.by_tag("seal_friction_force", name)),
-                "pressure_a": ("time", chamber_a),
-                "pressure_b": ("time", chamber_b),
-                "pressure_hp": ("time", high),
-                "pressure_lp": ("time", low),
+                **columns,
                 "latched": ("time", sim.clamped.astype(np.int8)),
             },
             coords={"time": t},
@@ -506,7 +438,7 @@ def run(loaded: LoadedCase) -> CaseResult:
         "wave_elevation": lambda: plots_wec.wave_elevation(timeseries),
         "normal_force": lambda: plots_pto.normal_force(timeseries),
         "velocity_position": lambda: plots_pto.velocity_and_position(timeseries),
-        "pressures": lambda: plots_pto.pressures(timeseries),
+        **tagged_figures(machine, timeseries),
         "valve_characteristic": lambda: plots_pto.valve_characteristic_figure(
             pto.valve, rho=pto.oil.density, nu=pto.oil.kinematic_viscosity
         ),
