@@ -3,11 +3,10 @@
 sea state -> harmonics (random phases) -> excitation force (shipped hemisphere table) ->
 Cummins body with state-space radiation and the machine's components
 (:func:`machine_components`: the ``[pto]`` and ``[end_stops]`` tables translated to a
-component list, then any ``[[components]]`` on the buoy: a mooring, ...), on the one WEC
-kernel and solver (:mod:`wearlife.wec.model`) -> motion statistics and spectra -> (with a
-``[wear]`` table) sliding, wear and life via
-:func:`wearlife.reliability.motion_life.analyse_motion`. The PTO force the runner reports is
-found by its tag (:data:`wearlife.wec.component.TAGS`), not by component name.
+component list, then any ``[[components]]`` on the buoy: a mooring, ...), run by the one WEC
+runner (:mod:`wearlife.cases.machine`: simulation, statistics window, end stops, energy
+residual and, with a ``[wear]`` table, sliding, wear and life; every output found by its tag)
+-> this kind's own part: the motion statistics, the spectra and the discretised sea's check.
 """
 
 from __future__ import annotations
@@ -15,29 +14,36 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
+from wearlife.cases.machine import (
+    MachineCase,
+    analyse_wear,
+    end_stops,
+    energy_balance,
+    run_machine,
+)
 from wearlife.config import LoadedCase
-from wearlife.config.record import AnalysisSection
 from wearlife.config.wec_linear import KIND, PAPER_HALF_STROKE, WecLinearCase
 from wearlife.hydro.buoy import case_hydrodynamics, excitation_force, hydro_summary
 from wearlife.hydro.report import hydro_datasets
 from wearlife.plots import wec as plots_wec
-from wearlife.reliability.motion_life import analyse_motion
 from wearlife.results import HEAVE_LONG_NAMES, CaseResult, annotate
 from wearlife.stats import moments
 from wearlife.waves.analysis import record_spectrum, spectral_peak
 from wearlife.waves.sea import input_density, ramp_factor, sea_of
 from wearlife.waves.synthesis import WaveComponents, warn_if_repeating
 from wearlife.wec.body import Body
-from wearlife.wec.component import pto_component
 from wearlife.wec.forces import LinearPTO
 from wearlife.wec.large_motion import (
-    end_stop_summary,
     end_stops_of,
     large_motion_components,
 )
-from wearlife.wec.model import Excitation, WecMachine, simulate
+from wearlife.wec.model import Excitation, WecMachine
 
 __all__ = ["KIND", "machine_components", "run"]
+
+#: Whether the run integrates in chunks with a progress bar (no: in one piece, as it always
+#: has; chunk boundaries change the last bits of the record).
+CHUNKED = False
 
 
 def machine_components(cfg: WecLinearCase, sea: WaveComponents | None, grid: np.ndarray) -> tuple:
@@ -70,29 +76,31 @@ def run(loaded: LoadedCase) -> CaseResult:
     body = Body.heave_from_fit(mass=mass, coeffs=coeffs, rad=rad)
     edt = cfg.solver.excitation_dt or cfg.solver.dt
     grid = np.arange(round(sea_cfg.duration / edt) + 2) * edt
-    components = machine_components(cfg, sea, grid)
-    stops = end_stops_of(cfg.end_stops, half_stroke=PAPER_HALF_STROKE)
     machine = WecMachine(
         body=body,
-        components=components,
+        components=machine_components(cfg, sea, grid),
         excitation=Excitation(dt=edt, force=excitation_force(coeffs, sea, grid, sea_cfg.ramp)),
     )
-    response = simulate(
-        machine,
-        duration=sea_cfg.duration,
-        dt=cfg.solver.dt,
-        output_dt=cfg.solver.output_dt,
-        initial_position=cfg.buoy.initial_position,
-        initial_velocity=cfg.buoy.initial_velocity,
+    run = run_machine(
+        MachineCase(
+            machine=machine,
+            sea=sea,
+            sea_state=sea_cfg,
+            duration=sea_cfg.duration,
+            dt=cfg.solver.dt,
+            output_dt=cfg.solver.output_dt,
+            initial_position=cfg.buoy.initial_position,
+            initial_velocity=cfg.buoy.initial_velocity,
+            wear=cfg.wear,
+            fit_interval=cfg.analysis.fit_interval,
+        ),
+        chunked=CHUNKED,
     )
-    dof = body.dofs[0]
-    pto_name = pto_component(components).name
-    pto_force = response.by_tag("pto_force", pto_name)
-    stroke_velocity = response.by_tag("stroke_velocity", pto_name)
+    response, dof = run.sim, body.dofs[0]
+    pto_force = response.by_tag("pto_force", run.pto.name)
     t = response.time
     eta = np.zeros_like(t) if sea is None else sea.elevation(t) * ramp_factor(t, sea_cfg.ramp)
-    window = sea_cfg.stats_window or (float(t[0]), float(t[-1]))
-    sel = (t >= window[0]) & (t <= window[1])
+    window, sel = run.window.span, run.window.sel
 
     omega_s, wave_s = record_spectrum(t[sel], eta[sel])
     _, heave_s = record_spectrum(t[sel], response.position[sel])
@@ -155,26 +163,20 @@ def run(loaded: LoadedCase) -> CaseResult:
             "velocity": moments(response.velocity[sel], with_cov=False),
             "wave_elevation": moments(eta[sel], with_cov=False),
             "spectral_peak": peaks["heave"],
-            "pto_power_mean": float(np.mean(-pto_force[sel] * stroke_velocity[sel])),
+            "pto_power_mean": float(np.mean(-pto_force[sel] * run.stroke_velocity[sel])),
         },
-        **end_stop_summary(response, stops),
+        **end_stops(run),
     }
-    if stops is not None or cfg.buoy.hydrostatics != "linear":
-        summary["energy_balance_residual"] = response.energy_balance()["relative_residual"]
+    if run.stops is not None or cfg.buoy.hydrostatics != "linear":
+        summary["energy_balance_residual"] = energy_balance(run)["relative_residual"]
     datasets = {"timeseries": timeseries, "spectra": spec, **hydro}
     figures = {
         "wave_elevation": lambda: plots_wec.wave_elevation(timeseries),
         "heave_motion": lambda: plots_wec.heave_motion(timeseries),
         "spectra": lambda: plots_wec.spectra(spec, peaks),
     }
-    if cfg.wear is not None:
-        wear = analyse_motion(
-            t,
-            response.position,
-            cfg.wear,
-            AnalysisSection(window=window, fit_interval=cfg.analysis.fit_interval),
-            velocity=response.velocity,
-        )
+    wear = analyse_wear(run)
+    if wear is not None:
         summary.update(wear.summary())
         datasets["wear"] = wear.timeseries
         figures.update(wear.figures())
