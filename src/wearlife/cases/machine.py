@@ -139,12 +139,12 @@ class MachineRun:
         return pto if isinstance(pto, PTO) else None
 
 
-def simulate_case(case: MachineCase, *, chunked: bool = True) -> WecResult:
+def simulate_case(case: MachineCase) -> WecResult:
     """Simulate ``case`` for its duration, with a progress bar if one is set.
 
-    ``chunked`` (the default) integrates in ~50 chunks reporting progress, even when nobody
-    listens: chunk boundaries change the last bits, so ``wearlife run`` and a sweep state
-    chunk alike. ``chunked=False`` integrates in one piece, without progress.
+    Always in ~50 chunks reporting progress, even when nobody listens: chunk boundaries can
+    change the last bits (with a latching controller), so ``wearlife run`` and a sweep state
+    chunk alike.
     """
     duration = case.duration
     options = {} if case.tolerance is None else {"tolerance": case.tolerance}
@@ -156,14 +156,14 @@ def simulate_case(case: MachineCase, *, chunked: bool = True) -> WecResult:
             output_dt=case.output_dt,
             initial_position=case.initial_position,
             initial_velocity=case.initial_velocity,
-            progress=update if chunked else None,
+            progress=update,
             **options,
         )
 
 
-def run_machine(case: MachineCase, *, chunked: bool = True) -> MachineRun:
+def run_machine(case: MachineCase) -> MachineRun:
     """Simulate ``case`` (:func:`simulate_case`) and find its window, PTO, stops and stroke."""
-    sim = simulate_case(case, chunked=chunked)
+    sim = simulate_case(case)
     pto = pto_component(case.machine.components)
     first = case.machine.body.dofs[0]
     return MachineRun(

@@ -41,10 +41,6 @@ from wearlife.wec.model import Excitation, WecMachine
 
 __all__ = ["KIND", "machine_components", "run"]
 
-#: Whether the run integrates in chunks with a progress bar (no: in one piece, as it always
-#: has; chunk boundaries change the last bits of the record).
-CHUNKED = False
-
 
 def machine_components(cfg: WecLinearCase, sea: WaveComponents | None, grid: np.ndarray) -> tuple:
     """The machine of a ``wec_linear`` case as a component list, in the order the kernel sums.
@@ -93,8 +89,7 @@ def run(loaded: LoadedCase) -> CaseResult:
             initial_velocity=cfg.buoy.initial_velocity,
             wear=cfg.wear,
             fit_interval=cfg.analysis.fit_interval,
-        ),
-        chunked=CHUNKED,
+        )
     )
     response, dof = run.sim, body.dofs[0]
     pto_force = response.by_tag("pto_force", run.pto.name)
