@@ -226,7 +226,9 @@ def machine_components(
     )
 
 
-def machine_case(cfg: WecCase, model: WecModel, sea_cfg: SeaStateSection, duration: float):
+def machine_case(
+    cfg: WecCase, model: WecModel, sea_cfg: SeaStateSection, duration: float
+) -> MachineCase:
     """The built ``model`` of ``cfg`` in the sea ``sea_cfg`` as the one runner's input."""
     return MachineCase(
         machine=model.machine,
@@ -297,7 +299,7 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecCase) -> StateResult:
     (:func:`mean_sealed_pressure`) of
     the statistics window, exactly as ``wearlife run`` computes them for that sea state, with
     the state's ``[control]`` settings in the extras (``control.*``) and the mean absorbed and
-    generator power (:func:`mean_powers`). With ``[end_stops]`` the
+    generator power (:func:`wearlife.cases.machine.mean_powers`). With ``[end_stops]`` the
     extras also hold the end-stop contacts of the whole record
     (:func:`wearlife.wec.large_motion.end_stop_contacts`: count, largest peak force and
     impact speed, energy dissipated in the stops), as ``wearlife run``'s ``end_stops``, and the
