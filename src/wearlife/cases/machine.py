@@ -226,9 +226,13 @@ def window_budget(run: MachineRun) -> dict:
     return run.sim.energy_balance(run.window.first, run.window.last)
 
 
-def mean_powers(run: MachineRun) -> dict[str, float]:
-    """Mean absorbed and generator power [W] over the statistics window."""
-    budget, span = window_budget(run), _span(run)
+def mean_powers(run: MachineRun, budget: dict | None = None) -> dict[str, float]:
+    """Mean absorbed and generator power [W] over the statistics window.
+
+    ``budget`` is the window's budget (:func:`window_budget`) when the caller has it.
+    """
+    budget = window_budget(run) if budget is None else budget
+    span = _span(run)
     return {
         "absorbed_mean_power": budget["input"] / span,
         "generator_mean_power": budget["generator"] / span,
@@ -244,7 +248,7 @@ def window_energy(run: MachineRun) -> dict:
     budget, span = window_budget(run), _span(run)
     return {
         "window_s": [float(t[w.first]), float(t[w.last])],
-        **mean_powers(run),
+        **mean_powers(run, budget),
         "losses_mean_power": sum(budget["losses"].values()) / span,
         "losses_mean_power_by_element": {k: v / span for k, v in budget["losses"].items()},
         "stored_change": budget["stored_change"],

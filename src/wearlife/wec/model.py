@@ -112,7 +112,7 @@ class WecResult:
         """One output or state by name (``"pto.pressure_a"``)."""
         if name not in self.dataset:
             raise KeyError(f"no output {name!r}; outputs: {', '.join(self.dataset.data_vars)}")
-        return self.dataset[name].values
+        return self.dataset.variables[name].values
 
     def tagged(self, tag: str, component: str | None = None) -> list[str]:
         """Names of the outputs tagged ``tag`` (:data:`wearlife.wec.component.TAGS`).
@@ -120,10 +120,11 @@ class WecResult:
         With ``component``, only that component's (``"pto"`` -> ``"pto.normal_force"``).
         """
         prefix = None if component is None else f"{component}."
+        variables = self.dataset.variables  # no DataArray built per output: this is called often
         return [
             str(k)
-            for k, v in self.dataset.data_vars.items()
-            if tag in v.attrs.get("tags", "").split(",")
+            for k in self.dataset.data_vars
+            if tag in variables[k].attrs.get("tags", "").split(",")
             and (prefix is None or str(k).startswith(prefix))
         ]
 
@@ -168,19 +169,20 @@ class WecResult:
     def energies(self) -> dict[str, np.ndarray]:
         """Cumulative energies [J] of the power outputs (and the controller's declared loss)."""
         return {
-            str(k)[len("energy.") :]: self.dataset[k].values
+            str(k)[len("energy.") :]: self.dataset.variables[k].values
             for k in self.dataset.data_vars
             if str(k).startswith("energy.")
         }
 
     def _names(self, role: str) -> list[str]:
-        return [str(k) for k in self.dataset.data_vars if self.dataset[k].attrs.get("role") == role]
+        variables = self.dataset.variables
+        return [str(k) for k in self.dataset.data_vars if variables[k].attrs.get("role") == role]
 
     def stored(self) -> dict[str, np.ndarray]:
         """Stored energies [J] per sample, by output name (``"buoy"``, ``"pto.oil"``...)."""
+        variables = self.dataset.variables
         return {
-            self.dataset[k].attrs["energy_name"]: self.dataset[k].values
-            for k in self._names("stored")
+            variables[k].attrs["energy_name"]: variables[k].values for k in self._names("stored")
         }
 
     def energy_balance(self, start: int = 0, stop: int = -1) -> dict:
@@ -193,10 +195,11 @@ class WecResult:
         """
         e = {k: float(v[stop] - v[start]) for k, v in self.energies.items()}
         stored = {k: float(v[stop] - v[start]) for k, v in self.stored().items()}
+        variables = self.dataset.variables
         roles = {
-            self.dataset[k].attrs["energy_name"]: self.dataset[k].attrs["role"]
+            variables[k].attrs["energy_name"]: variables[k].attrs["role"]
             for k in self.dataset.data_vars
-            if "energy_name" in self.dataset[k].attrs
+            if "energy_name" in variables[k].attrs
         }
         if "controller_loss" in self.dataset.attrs:
             roles[self.dataset.attrs["controller_loss"]] = "loss"
