@@ -26,7 +26,7 @@ the summary layout its users read.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -92,8 +92,8 @@ class MachineCase:
     dt: float
     output_dt: float
     tolerance: float | None = None
-    initial_position: Any = None
-    initial_velocity: Any = None
+    initial_position: Sequence[float] | float | None = None
+    initial_velocity: Sequence[float] | float | None = None
     wear: WearSection | None = None
     fit_interval: float = 200.0
 
