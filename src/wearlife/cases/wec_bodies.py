@@ -50,7 +50,12 @@ from wearlife.plots import flap as plots_flap
 from wearlife.plots import pto as plots_pto
 from wearlife.plots import wec as plots_wec
 from wearlife.progress import task as progress_task
-from wearlife.reliability.long_term import StateResult, state_failure
+from wearlife.reliability.long_term import (
+    SEAL_SEALED_SLIDING,
+    SEAL_SLIDING_SPEED,
+    StateResult,
+    state_failure,
+)
 from wearlife.reliability.motion_life import (
     SEAL_WEAR_RATE,
     MotionWearAnalysis,
@@ -350,6 +355,35 @@ def _stroke_check(cfg: WecBodiesCase, model: BodiesModel, xr_: np.ndarray) -> di
     return out
 
 
+def _seal_extras(
+    model: BodiesModel, sim: WecResult, sel: Any, seals: dict[str, MotionWearAnalysis]
+) -> dict[str, float]:
+    r"""Each seal's wear rate, sliding speed :math:`v_k` and :math:`P_k v_k` [Pa m/s] (extras).
+
+    :math:`P_k = E[\Delta p \tanh(\Delta p/\delta_p)]` of its own cylinder (0 without a
+    sealed pressure), so that the probabilistic life of each seal resamples
+    :math:`p_{pre} + c P_k` exactly as the first seal's
+    (:func:`wearlife.reliability.aggregation.seal_aggregates`).
+    """
+    extras = {}
+    by_name = {c.name: c for c in model.machine.components}
+    for name, a in seals.items():
+        pto = getattr(by_name[name], "pto", None)
+        dp_name = sim.tagged("sealed_pressure", name)
+        sealed = (
+            mean_sealed_pressure(sim.output(dp_name[0])[sel], pto.seal.pressure_regularisation)
+            if dp_name and isinstance(pto, PTO)
+            else 0.0
+        )
+        v = a.sliding.mean_speed
+        extras |= {
+            SEAL_WEAR_RATE + name: a.life.wear_rate,
+            SEAL_SLIDING_SPEED + name: v,
+            SEAL_SEALED_SLIDING + name: sealed * v,
+        }
+    return extras
+
+
 def state_model(sea_state: SeaState, seed: int, cfg: WecBodiesCase) -> StateResult:
     r"""Per-sea-state model of long-term sweeps: the two-body run in one sea state.
 
@@ -363,7 +397,8 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecBodiesCase) -> StateResu
     ``end_stop_max_impact_speed``, ``end_stop_dissipated_energy``;
     :func:`wearlife.wec.large_motion.end_stop_contacts`), and in a machine of several seals
     (two cylinders on a flap) each one's wear rate ``seal_wear_rate.<component>`` on its own
-    stroke (:func:`wearlife.reliability.long_term.seal_lives`).
+    stroke (:func:`wearlife.reliability.long_term.seal_lives`), with its sliding speed and
+    sealed pressure for the probabilistic life (:func:`_seal_extras`).
     """
     if cfg.wear is None:
         raise InputError("wear", None, "a sweep needs a [wear] table (the seal's wear and life)")
@@ -396,7 +431,7 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecBodiesCase) -> StateResu
         **end_stop_contacts(sim, model.stops, _stops_motion(model, sim)),
     }
     if len(seals) > 1:
-        extras |= {SEAL_WEAR_RATE + name: a.life.wear_rate for name, a in seals.items()}
+        extras |= _seal_extras(model, sim, sel, seals)
     if model.pto is not None:
         extras["beyond_half_stroke_fraction"] = _stroke_check(cfg, model, stroke)[
             "beyond_half_stroke_fraction"

@@ -110,9 +110,46 @@ def _maintenance(study: ReliabilityStudy) -> None:
         )
 
 
+def _seals(study: ReliabilityStudy, spec: ReliabilitySection) -> None:
+    """Each seal's and the machine's P(T < t) and life at the target (several seals)."""
+    seals = study.seals
+    if seals is None:
+        return
+    machine, by = seals["machine"], seals["by_component"]
+    table = Table(
+        title=f"machine of {len(by)} seals (fails with its first seal; {seals['samples']} joint "
+        f"samples): life at R = {spec.target_reliability:g}: "
+        f"{format_number(machine['life_at_target_hours'])} h (bounds: independent "
+        f"{format_number(machine['life_at_target_hours_independent'])} h, correlated "
+        f"{format_number(machine['life_at_target_hours_correlated'])} h)"
+    )
+    for name in ("t [h]", *by, "machine", "independent", "correlated"):
+        table.add_column(escape(name), justify="right")
+    for i, row in enumerate(machine["failure_probability"]):
+        table.add_row(
+            f"{row['t_hours']:.5g}",
+            *(f"{seal['failure_probability'][i]['probability']:.4g}" for seal in by.values()),
+            f"{row['joint']:.4g}",
+            f"{row['independent']:.4g}",
+            f"{row['correlated']:.4g}",
+        )
+    table.add_row(
+        f"life at R = {spec.target_reliability:g} [h]",
+        *(format_number(seal["life_at_target_hours"]) for seal in by.values()),
+        format_number(machine["life_at_target_hours"]),
+        format_number(machine["life_at_target_hours_independent"]),
+        format_number(machine["life_at_target_hours_correlated"]),
+    )
+    print_table(console, table)
+
+
 def print_reliability(study: ReliabilityStudy, spec: ReliabilitySection) -> None:
-    """Print the probabilities with convergence, the budget and the maintenance answers."""
+    """Print the probabilities with convergence, the budget and the maintenance answers.
+
+    In a machine of several seals, also each seal's and the machine's (series system).
+    """
     _probabilities(study, spec)
+    _seals(study, spec)
     _budget(study, spec)
     _maintenance(study)
     info = study.aggregates

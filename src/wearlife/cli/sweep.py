@@ -53,6 +53,25 @@ def _print_top(lt: LongTermLife, n: int) -> None:
     print_table(console, table)
 
 
+def _print_seals(seals: dict | None) -> None:
+    """Each seal's long-term wear rate and life in a machine of several; the machine's, the least."""
+    if seals is None:
+        return
+    table = Table(
+        title=f"seal lives: the machine's {format_number(seals['machine_life_hours'])} h "
+        f"(first to wear out: {escape(seals['limiting_component'])})"
+    )
+    for name in ("seal", "wear rate [m/s]", "life [h]"):
+        table.add_column(escape(name), justify="left" if name == "seal" else "right")
+    for name, seal in seals["by_component"].items():
+        table.add_row(
+            escape(name),
+            f"{seal['wear_rate_m_per_s']:.4g}",
+            format_number(seal["life"]["hours"]),
+        )
+    print_table(console, table)
+
+
 def _end_stops_caption(window: OperatingWindow) -> str:
     states = window.end_stop_states()
     if states["engaged"] is None:
@@ -182,6 +201,7 @@ def print_sweep(done: SweepRun) -> None:
     """The terminal report of a finished sweep: contributors, window, warnings, one line."""
     lt, diagram = done.long_term, done.diagram
     _print_top(lt, min(len(done.summary["long_term"]["top_contributors"]), 10))
+    _print_seals(done.summary["long_term"].get("seals"))
     _print_window(done.window)
     _warn_infeasible(done.declared, diagram.period_kind)
     _warn_residuals(done.residual_failures, diagram.period_kind)

@@ -29,7 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from wearlife.config.long_term import WearRegimeSection
-from wearlife.reliability.long_term import StateResult
+from wearlife.reliability.long_term import SEAL_SEALED_SLIDING, SEAL_SLIDING_SPEED, StateResult
 from wearlife.reliability.wear_regime import state_factor
 from wearlife.waves.scatter import ScatterDiagram
 
@@ -60,6 +60,37 @@ def aggregates(
     v = np.array([r.mean_sliding_speed for r in results])
     pv = np.array([r.mean_sealed_pressure for r in results]) * v
     return float(np.sum(q * v)), float(np.sum(q * pv))
+
+
+def seal_aggregates(
+    diagram: ScatterDiagram,
+    results: Sequence[StateResult],
+    factors: np.ndarray | None = None,
+) -> dict[str, tuple[float, float]] | None:
+    """:math:`(V_{1,k}, V_{2,k})` of each seal :math:`k` of a machine of several.
+
+    As :func:`aggregates` with the seal's own sliding speed :math:`v_{k,i}` and
+    :math:`P_{k,i} v_{k,i}` (the extras ``seal_sliding_speed.<k>``, ``seal_sealed_sliding.<k>``)
+    and, in a state without them (survival, below cut-in), the state's own, the same for every
+    seal. The regime factors :math:`f_i` are the state's (its first seal's). None when no state
+    carries such extras (a machine of one seal: :func:`aggregates` is its sums).
+    """
+    n = len(SEAL_SLIDING_SPEED)
+    names = sorted({k[n:] for r in results for k in r.extras if k.startswith(SEAL_SLIDING_SPEED)})
+    if not names:
+        return None
+    q = diagram.probability * (1.0 if factors is None else factors)
+    out = {}
+    for name in names:
+        v = np.array(
+            [r.extras.get(SEAL_SLIDING_SPEED + name, r.mean_sliding_speed) for r in results]
+        )
+        own = [r.mean_sealed_pressure * r.mean_sliding_speed for r in results]
+        pv = np.array(
+            [r.extras.get(SEAL_SEALED_SLIDING + name, p) for r, p in zip(results, own, strict=True)]
+        )
+        out[name] = (float(np.sum(q * v)), float(np.sum(q * pv)))
+    return out
 
 
 @dataclass(frozen=True, kw_only=True)

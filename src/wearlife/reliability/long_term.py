@@ -124,6 +124,12 @@ def combine_replicates(records: Sequence[StateResult]) -> StateResult:
 #: (``seal_wear_rate.<component>``).
 SEAL_WEAR_RATE = "seal_wear_rate."
 
+#: ``StateResult.extras`` key prefixes of one seal's mean sliding speed :math:`v_k` [m/s] and
+#: sealed pressure times sliding speed :math:`P_k v_k` [Pa m/s] in a machine of several (the sums
+#: of its probabilistic life, :func:`wearlife.reliability.aggregation.seal_aggregates`).
+SEAL_SLIDING_SPEED = "seal_sliding_speed."
+SEAL_SEALED_SLIDING = "seal_sealed_sliding."
+
 #: The result of a state in which the machine does not operate.
 NOT_OPERATING = StateResult(
     mean_sliding_speed=0.0, mean_contact_pressure=0.0, wear_rate=0.0, operating=False

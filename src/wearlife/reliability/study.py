@@ -9,7 +9,9 @@ One function, :func:`reliability_study`, joins the pieces ``wearlife reliability
    ``response_surface_max_loo_error`` (:mod:`.response_surface`);
 2. the phase-seed c.o.v. of the wear rate from the sweep's records;
 3. Monte Carlo, FORM, R(t) and maintenance (:mod:`.probabilistic`);
-4. the uncertainty budget (:mod:`.budget`).
+4. the uncertainty budget (:mod:`.budget`);
+5. in a machine of several seals, each seal's life and the machine's as a series system at the
+   same input samples (:mod:`.series`), from the sweep's states.
 """
 
 from __future__ import annotations
@@ -29,6 +31,7 @@ from wearlife.reliability.aggregation import (
     aggregates,
     phase_seed_scatter,
     regime_factors,
+    seal_aggregates,
     window_neighbours,
 )
 from wearlife.reliability.budget import uncertainty_budget
@@ -39,6 +42,7 @@ from wearlife.reliability.response_surface import (
     sample_climate,
     surface_aggregates,
 )
+from wearlife.reliability.series import series_system
 from wearlife.waves.scatter import ScatterDiagram, load_joint_model
 
 
@@ -51,14 +55,47 @@ class ReliabilityStudy:
     aggregates: dict
     scatter: PhaseSeedScatter
     budget: list[dict]
+    seals: dict | None = None
 
     def summary(self, spec: ReliabilitySection) -> dict:
-        """``reliability`` block of ``summary.json``."""
+        """``reliability`` block of ``summary.json`` (``seals`` in a machine of several)."""
         return {
             **self.result.summary(spec),
             "phase_seed": self.scatter.summary(),
             "uncertainty_budget": self.budget,
+            **({} if self.seals is None else {"seals": self.seals}),
         }
+
+
+def _seals(
+    diagram: ScatterDiagram,
+    results: Sequence[StateResult],
+    factors: np.ndarray,
+    life: LifeFunction,
+    result: ReliabilityResult,
+    spec: ReliabilitySection,
+) -> dict | None:
+    """The series system of a machine of several seals at the analysis' own input samples.
+
+    Each seal's life function has its own sums from the sweep's states and the first seal's
+    running-in time and phase-seed c.o.v.; None with one seal.
+    """
+    sums = seal_aggregates(diagram, results, factors)
+    if sums is None:
+        return None
+    lives = {
+        name: LifeFunction(
+            sliding=v1,
+            sealed_sliding=v2,
+            running_in_time=life.running_in_time,
+            phase_seed_cov=life.phase_seed_cov,
+        ).hours(result.inputs)
+        for name, (v1, v2) in sums.items()
+    }
+    out = series_system(lives, spec.times_hours, spec.target_reliability)
+    for name, (v1, v2) in sums.items():
+        out["by_component"][name] |= {"sliding": v1, "sealed_sliding": v2}
+    return {"source": "sweep states", "samples": int(result.inputs.shape[0]), **out}
 
 
 def _surface(
@@ -197,5 +234,10 @@ def reliability_study(
         )
     budget = uncertainty_budget(life, spec, result, alternatives=alternatives)
     return ReliabilityStudy(
-        life=life, result=result, aggregates=info, scatter=scatter, budget=budget
+        life=life,
+        result=result,
+        aggregates=info,
+        scatter=scatter,
+        budget=budget,
+        seals=_seals(diagram, results, factors, life, result, spec),
     )
