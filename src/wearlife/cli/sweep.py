@@ -54,7 +54,7 @@ def _print_top(lt: LongTermLife, n: int) -> None:
 
 
 def _print_seals(seals: dict | None) -> None:
-    """Each seal's long-term wear rate and life in a machine of several; the machine's, the least."""
+    """Each seal's long-term wear rate and life (several seals); the machine's, the least."""
     if seals is None:
         return
     table = Table(
