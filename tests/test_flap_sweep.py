@@ -2,8 +2,11 @@
 
 ``seal_lives`` (fast, synthetic states): each seal's rate is the probability-weighted sum of its
 own per-state rates, a state without them (survival) counts the state's rate for every seal.
-The tiny sweep (slow: three states of examples/oswec_hydraulic.toml, 200 s each, one of them
-in survival) runs end to end, then ``wearlife reliability --from`` it.
+``series_system`` (fast): the machine's failure probability against closed forms of independent
+exponential lives and of identical seals; ``reliability_study`` of one seal is unchanged and of
+two identical seals is the one seal's. The tiny sweep (slow: three states of
+examples/oswec_hydraulic.toml, 200 s each, one of them in survival) runs end to end, then
+``wearlife reliability --from`` it.
 """
 
 from __future__ import annotations
@@ -15,12 +18,18 @@ import numpy as np
 import pytest
 
 from wearlife.cli import main
+from wearlife.config import load_case
+from wearlife.errors import InputError
 from wearlife.reliability.long_term import (
+    SEAL_SEALED_SLIDING,
+    SEAL_SLIDING_SPEED,
     SEAL_WEAR_RATE,
     StateResult,
     long_term_life,
     seal_lives,
 )
+from wearlife.reliability.series import series_system
+from wearlife.reliability.study import reliability_study
 from wearlife.waves.scatter import ScatterDiagram
 
 EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "oswec_hydraulic.toml"
@@ -63,6 +72,106 @@ def test_seal_lives_sum_each_seals_rates_and_take_the_shortest():
         )
         is None
     )
+
+
+def test_series_system_of_independent_exponential_lives():
+    # T_k ~ Exp(rate l_k), independent: min T ~ Exp(l_1 + l_2), P_m(t) = 1 - exp(-(l_1 + l_2) t)
+    rng = np.random.default_rng(1)
+    n, rates = 200_000, {"a": 1e-4, "b": 3e-4}
+    lives = {k: rng.exponential(1.0 / lam, n) for k, lam in rates.items()}
+    times = [500.0, 2000.0, 5000.0]
+    out = series_system(lives, times, target_reliability=0.9)
+    total = sum(rates.values())
+    tol = 4.0 * np.sqrt(0.25 / n)  # four binomial standard errors at worst
+    for row, t in zip(out["machine"]["failure_probability"], times, strict=True):
+        exact = 1.0 - np.exp(-total * t)
+        assert row["independent"] == pytest.approx(exact, abs=tol)
+        assert row["joint"] == pytest.approx(exact, abs=tol)  # the samples are independent
+        assert row["correlated"] <= row["joint"] <= row["independent"] + tol
+    for k, lam in rates.items():
+        p = out["by_component"][k]["failure_probability"][1]["probability"]
+        assert p == pytest.approx(1.0 - np.exp(-lam * 2000.0), abs=tol)
+    # life at R = 0.9: exp(-(l_1 + l_2) t) = 0.9
+    exact = -np.log(0.9) / total
+    assert out["machine"]["life_at_target_hours"] == pytest.approx(exact, rel=0.02)
+    assert out["machine"]["life_at_target_hours_independent"] == pytest.approx(exact, rel=0.02)
+    assert out["limiting_component"] == "b"
+
+
+def test_series_system_of_identical_seals():
+    # the same lives twice: independent 1 - (1 - p)^2, correlated and joint p
+    lives = np.random.default_rng(2).lognormal(np.log(1e4), 0.5, 20_000)
+    times = [3000.0, 1e4]
+    out = series_system({"a": lives, "b": lives.copy()}, times, target_reliability=0.9)
+    for row, t in zip(out["machine"]["failure_probability"], times, strict=True):
+        p = float(np.mean(lives < t))
+        assert row["joint"] == row["correlated"] == p
+        assert row["independent"] == pytest.approx(1.0 - (1.0 - p) ** 2, rel=1e-12)
+    machine = out["machine"]
+    assert machine["life_at_target_hours"] == out["by_component"]["a"]["life_at_target_hours"]
+    # the independent machine reaches P_f = 0.1 where each seal is at 1 - sqrt(0.9)
+    assert machine["life_at_target_hours_independent"] == pytest.approx(
+        np.quantile(lives, 1.0 - np.sqrt(0.9)), rel=2e-3
+    )
+    with pytest.raises(InputError):
+        series_system({"a": lives}, times, target_reliability=0.9)
+
+
+def _study_states(seals: int) -> tuple[ScatterDiagram, list[StateResult]]:
+    """Three operating states; with ``seals`` >= 2 each seal's extras are the state's own."""
+    diagram = ScatterDiagram(
+        hs=[1.0, 2.0, 3.0], period=[8.0, 9.0, 10.0], period_kind="Tp", probability=[0.5, 0.3, 0.2]
+    )
+    results = []
+    for v, big_p in ((0.05, 2e6), (0.1, 4e6), (0.15, 6e6)):
+        p = 5.848e6 + 0.00884 * big_p
+        extras = {}
+        for k in range(seals if seals > 1 else 0):
+            name = f"cylinder_{k}"
+            extras |= {
+                SEAL_WEAR_RATE + name: 1e-17 * p * v,
+                SEAL_SLIDING_SPEED + name: v,
+                SEAL_SEALED_SLIDING + name: big_p * v,
+            }
+        results.append(
+            StateResult(
+                mean_sliding_speed=v,
+                mean_contact_pressure=p,
+                wear_rate=1e-17 * p * v,
+                mean_sealed_pressure=big_p,
+                extras=extras,
+            )
+        )
+    return diagram, results
+
+
+def _example_config(tmp_path: Path):
+    text = EXAMPLE.read_text().replace("mc_until_target = true", "mc_until_target = false")
+    path = tmp_path / "case.toml"
+    path.write_text(text)
+    return load_case(path)
+
+
+def test_reliability_of_one_seal_has_no_series_system_and_two_identical_seals_are_one(tmp_path):
+    pytest.importorskip("openturns")
+    loaded = _example_config(tmp_path)
+    one = reliability_study(loaded.config, *_study_states(1), loaded.resolve)
+    assert one.seals is None and "seals" not in one.summary(loaded.config.reliability)
+    two = reliability_study(loaded.config, *_study_states(2), loaded.resolve)
+    spec = loaded.config.reliability
+    # the single-seal numbers do not move with a second seal
+    base, with_two = one.summary(spec), two.summary(spec)
+    assert with_two["life_at_target_hours"] == base["life_at_target_hours"]
+    assert with_two["failure_probability"] == base["failure_probability"]
+    seals = with_two["seals"]
+    for seal in seals["by_component"].values():
+        assert seal["life_at_target_hours"] == pytest.approx(two.result.target_life, rel=1e-12)
+    lives = np.sort(two.result.lives)
+    for row in seals["machine"]["failure_probability"]:
+        p = float(np.mean(lives < row["t_hours"]))
+        assert row["joint"] == pytest.approx(p, abs=1e-12)
+        assert row["correlated"] == pytest.approx(p, abs=1e-12)
+        assert row["independent"] == pytest.approx(1.0 - (1.0 - p) ** 2, rel=1e-9, abs=1e-15)
 
 
 def _tiny_case(tmp_path: Path) -> Path:
@@ -114,3 +223,14 @@ def test_tiny_flap_sweep_and_reliability(tmp_path):
     p = [row["monte_carlo"]["probability"] for row in r["failure_probability"]]
     assert p == sorted(p) and 0.0 <= p[0] and p[-1] <= 1.0  # P(T < t) grows with t
     assert r["life_at_target_hours"] > 0.0
+    # the machine as a series system of its two seals, at the same input samples
+    series = r["seals"]
+    assert set(series["by_component"]) == {"cylinder_fore", "cylinder_aft"}
+    fore = series["by_component"]["cylinder_fore"]
+    assert fore["life_at_target_hours"] == pytest.approx(r["life_at_target_hours"], rel=1e-9)
+    assert fore["life_hours_median"] == pytest.approx(r["life_hours_median"], rel=1e-9)
+    machine = series["machine"]
+    least = min(s["life_at_target_hours"] for s in series["by_component"].values())
+    assert machine["life_at_target_hours_independent"] <= machine["life_at_target_hours"] <= least
+    for row in machine["failure_probability"]:
+        assert row["correlated"] <= row["joint"] <= row["independent"]
