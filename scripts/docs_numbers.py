@@ -290,6 +290,18 @@ def group_flap(workers: int = 2) -> dict[str, dict[str, Any]]:
         for p in r["failure_probability"]:
             t = f"{p['t_hours']:.0f}"
             out[f"flap.rel.p{t}.mc"] = _entry(p["monte_carlo"]["probability"], ".3g")
+        series = r["seals"]
+        for name, seal in series["by_component"].items():
+            out[f"flap.rel.{name}.life_at_target_h"] = _entry(seal["life_at_target_hours"], ".0f")
+        machine = series["machine"]
+        out["flap.rel.machine.life_at_target_h"] = _entry(machine["life_at_target_hours"], ".0f")
+        for bound in ("independent", "correlated"):
+            key = f"life_at_target_hours_{bound}"
+            out[f"flap.rel.machine.{bound}.life_at_target_h"] = _entry(machine[key], ".0f")
+        for p in machine["failure_probability"]:
+            t = f"{p['t_hours']:.0f}"
+            for how in ("joint", "independent", "correlated"):
+                out[f"flap.rel.machine.p{t}.{how}"] = _entry(p[how], ".3g")
     return out
 
 

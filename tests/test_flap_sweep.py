@@ -109,6 +109,7 @@ def test_series_system_of_identical_seals():
         assert row["independent"] == pytest.approx(1.0 - (1.0 - p) ** 2, rel=1e-12)
     machine = out["machine"]
     assert machine["life_at_target_hours"] == out["by_component"]["a"]["life_at_target_hours"]
+    assert machine["life_at_target_hours_correlated"] == machine["life_at_target_hours"]
     # the independent machine reaches P_f = 0.1 where each seal is at 1 - sqrt(0.9)
     assert machine["life_at_target_hours_independent"] == pytest.approx(
         np.quantile(lives, 1.0 - np.sqrt(0.9)), rel=2e-3
@@ -231,6 +232,7 @@ def test_tiny_flap_sweep_and_reliability(tmp_path):
     assert fore["life_hours_median"] == pytest.approx(r["life_hours_median"], rel=1e-9)
     machine = series["machine"]
     least = min(s["life_at_target_hours"] for s in series["by_component"].values())
+    assert machine["life_at_target_hours_correlated"] == least
     assert machine["life_at_target_hours_independent"] <= machine["life_at_target_hours"] <= least
     for row in machine["failure_probability"]:
         assert row["correlated"] <= row["joint"] <= row["independent"]

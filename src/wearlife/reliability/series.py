@@ -73,14 +73,12 @@ def series_system(
     grid = np.sort(np.concatenate([*arrays.values()]))
     cdf = {k: np.searchsorted(np.sort(a), grid, side="right") / a.size for k, a in arrays.items()}
     independent = 1.0 - np.prod([1.0 - c for c in cdf.values()], axis=0)
-    correlated = np.max(np.vstack(list(cdf.values())), axis=0)
     by = {
         k: {
             "life_hours_median": float(np.median(a)),
             "life_at_target_hours": float(np.quantile(a, q)),
             "failure_probability": [
-                {"t_hours": float(t), "probability": failure_probability(a, t)}
-                for t in times_hours
+                {"t_hours": float(t), "probability": failure_probability(a, t)} for t in times_hours
             ],
         }
         for k, a in arrays.items()
@@ -104,7 +102,8 @@ def series_system(
             "life_hours_median": float(np.median(joint)),
             "life_at_target_hours": float(np.quantile(joint, q)),
             "life_at_target_hours_independent": _first_time(independent, grid, q),
-            "life_at_target_hours_correlated": _first_time(correlated, grid, q),
+            # max_k P_k(t) = 1 - R where the first seal reaches its own 1 - R quantile
+            "life_at_target_hours_correlated": min(b["life_at_target_hours"] for b in by.values()),
             "failure_probability": rows,
         },
     }
