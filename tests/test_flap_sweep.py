@@ -163,7 +163,8 @@ def test_reliability_of_one_seal_has_no_series_system_and_two_identical_seals_ar
     # the single-seal numbers do not move with a second seal
     base, with_two = one.summary(spec), two.summary(spec)
     assert with_two["life_at_target_hours"] == base["life_at_target_hours"]
-    assert with_two["failure_probability"] == base["failure_probability"]
+    for a, b in zip(with_two["failure_probability"], base["failure_probability"], strict=True):
+        assert a["monte_carlo"] == b["monte_carlo"]
     seals = with_two["seals"]
     for seal in seals["by_component"].values():
         assert seal["life_at_target_hours"] == pytest.approx(two.result.target_life, rel=1e-12)

@@ -5,7 +5,8 @@ Seal :math:`k` of a machine of several has the life :math:`T_k(X)` of
 stroke and chamber pressure) and the same random inputs
 :math:`X = (K, \Delta h, p_{pre}, c, \phi, \psi)`. With :math:`P_k(t) = P(T_k < t)` the
 machine's failure probability :math:`P_m(t) = P(\min_k T_k < t)` lies between the two classical
-bounds of a series system (Ditlevsen & Madsen, *Structural Reliability Methods*, sec. 14.2):
+bounds of a series system (Cornell's simple bounds; Ditlevsen & Madsen, *Structural
+Reliability Methods*, on series systems):
 
 .. math:: \max_k P_k(t) \;\le\; P_m(t) \;\le\; 1 - \prod_k \bigl(1 - P_k(t)\bigr) ,
 
