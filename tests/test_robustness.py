@@ -77,6 +77,17 @@ def test_residual_limits():
     # whatever the kind: a two-body summary with the residual is checked as the sphere's is
     with pytest.raises(SimulationError, match=r"^energy\.balance_residual = -0\.06: "):
         check_residuals({"case": {"kind": "wec_bodies"}, "energy": {"balance_residual": -0.06}})
+    # each kind's own layout of the energy residual is checked: multibody window and whole run,
+    # the linear buoy's whole run
+    for summary, key in (
+        ({"energy_balance": {"window_relative_residual": 0.07}}, "window_relative_residual"),
+        ({"energy_balance": {"relative_residual": -0.08}}, r"energy_balance\.relative_residual"),
+        ({"energy_balance_residual": 0.09}, "^energy_balance_residual"),
+    ):
+        with pytest.raises(SimulationError, match=key):
+            check_residuals(summary)
+    converged = {"window_relative_residual": 2e-4, "relative_residual": 1e-3}
+    check_residuals({"energy_balance": converged})
 
 
 def test_probability_sum_tolerance_is_relative_with_round_off():

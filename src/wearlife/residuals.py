@@ -10,9 +10,13 @@ its value, the limit and what to change.
 Limits (relative, dimensionless), checked wherever a summary reports the residual, whatever
 the case's kind or machine:
 
-* ``energy.balance_residual``: |r| <= 0.05, r = (E_in - E_gen - sum E_loss - Delta E_stored)
-  / E_in over the statistics window (Yang, Hals & Moan, energy bookkeeping of the bond
-  graph). Converged runs of the hydraulic sphere give |r| < 0.01 (tests/test_wec_case.py).
+* the energy-balance residual: |r| <= 0.05, r = (E_in - E_gen - sum E_loss - Delta E_stored)
+  / E_in (Yang, Hals & Moan, energy bookkeeping of the bond graph), under whichever key the
+  case's summary layout gives it: ``energy.balance_residual`` (``wec``, the statistics
+  window), ``energy_balance.window_relative_residual`` and ``energy_balance.relative_residual``
+  (``wec_bodies``: the window and the whole run), ``energy_balance_residual`` (``wec_linear``,
+  the whole run). Converged runs of the hydraulic sphere give |r| < 0.01
+  (tests/test_wec_case.py).
 * ``oil_conservation.relative_change`` (a machine with a hydraulic circuit): <= 0.01,
   max |V_oil(t) / V_oil(0) - 1|; converged runs give < 1e-3.
 
@@ -39,10 +43,14 @@ OIL_RESIDUAL_LIMIT = 0.01
 
 #: (summary path, limit of the absolute value, what to change) of each residual a run reports
 RESIDUAL_LIMITS: tuple[tuple[tuple[str, ...], float, str], ...] = (
-    (
-        ("energy", "balance_residual"),
-        ENERGY_RESIDUAL_LIMIT,
-        "reduce solver.dt or solver.newton_tolerance",
+    *(
+        (path, ENERGY_RESIDUAL_LIMIT, "reduce solver.dt or solver.newton_tolerance")
+        for path in (
+            ("energy", "balance_residual"),
+            ("energy_balance", "window_relative_residual"),
+            ("energy_balance", "relative_residual"),
+            ("energy_balance_residual",),
+        )
     ),
     (("oil_conservation", "relative_change"), OIL_RESIDUAL_LIMIT, "reduce solver.dt"),
 )
