@@ -1,12 +1,21 @@
-import json
 import os
-import resource
-import shutil
-import time
-from pathlib import Path
 
-import numpy as np
-import pytest
+# One BLAS thread per test process: the suite's matrices are small (at most tens of rows),
+# and OpenBLAS's worker threads spin while waiting, so with one xdist worker per core they
+# only steal the other worker's core (a capytaine file's load: 10 s of CPU instead of 33 s
+# on the 2-core machine). Set before numpy loads (no plugin loads it earlier); an explicit
+# setting in the environment wins.
+for _name in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_name, "1")
+
+import json  # noqa: E402
+import resource  # noqa: E402
+import shutil  # noqa: E402
+import time  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
 
 DATA = Path(__file__).resolve().parents[1] / "src" / "wearlife" / "data"
 
