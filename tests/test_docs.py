@@ -64,6 +64,9 @@ def test_links_stay_inside_the_repository(path):
         assert resolved.exists(), target
 
 
+# slow: a check of the documents (runs their cases, a free decay, BEM loads); what the code
+# blocks call has fast tests of its own (test_fast_loop checks every module has one)
+@pytest.mark.slow
 def test_python_snippets_run(tmp_path, monkeypatch):
     """Every ```python block of README and docs runs, in order per file, in one namespace each."""
     monkeypatch.chdir(tmp_path)
