@@ -255,7 +255,10 @@ def _unlatched(data):
     data["latching"]["enabled"] = False
 
 
-@pytest.mark.parametrize(("hs", "tp"), [(3.0, 7.0), (3.0, 10.0)])
+# the two states check the same rule; the shorter period's runs are the slow duplicate
+@pytest.mark.parametrize(
+    ("hs", "tp"), [pytest.param(3.0, 7.0, marks=pytest.mark.slow), (3.0, 10.0)]
+)
 def test_stroke_rule_lowers_the_heave_and_its_estimate_matches_the_simulation(hs, tp):
     window = (200.0, 1400.0)
     sims = {}
