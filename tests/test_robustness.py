@@ -2,6 +2,7 @@
 
 import json
 import math
+import os
 import signal
 import subprocess
 import sys
@@ -13,6 +14,7 @@ import pytest
 import xarray as xr
 
 from adversarial_corpus import buoy_case, record_case, snapshot, wec_linear_case
+from wearlife import interrupts
 from wearlife.cli import main
 from wearlife.config import load_case
 from wearlife.config.guards import STEPS_PER_PERIOD, check_case
@@ -284,6 +286,42 @@ def test_cost_of_a_sweep_counts_the_long_term_duration_of_wec_bodies():
     check_cost("wec_bodies", cfg)  # wearlife run simulates [sea_state] duration
     with pytest.raises(InputError, match="case size"):
         check_cost("wec_bodies", cfg, swept=True)
+
+
+class _SignalledFinaliser:
+    """An object whose finaliser receives ``signum``: where Python cannot raise the interrupt."""
+
+    def __init__(self, signum: int) -> None:
+        self.signum = signum
+
+    def __del__(self) -> None:
+        os.kill(os.getpid(), self.signum)
+        time.sleep(1.0)  # the handler runs here and raises inside the finaliser
+
+
+@pytest.mark.parametrize(
+    ("signum", "raised"),
+    [(signal.SIGTERM, interrupts.Terminated), (signal.SIGINT, KeyboardInterrupt)],
+)
+def test_an_interrupt_that_lands_in_a_finaliser_is_quiet_and_raised_after(
+    monkeypatch, signum, raised
+):
+    """As numba's object-cache callback: no "Exception ignored" traceback, the signal not lost."""
+    reported = []
+    monkeypatch.setattr(sys, "unraisablehook", reported.append)
+    with pytest.raises(raised), interrupts.handling():
+        _SignalledFinaliser(signum)  # dropped at once: its finaliser gets the signal
+        interrupts.raise_pending()
+    assert reported == []
+    assert sys.unraisablehook == reported.append  # the previous hook is back
+
+    class Broken:
+        def __del__(self) -> None:
+            raise ValueError("a real fault in a finaliser")
+
+    with interrupts.handling():
+        Broken()
+    assert [type(u.exc_value) for u in reported] == [ValueError]  # other faults still reported
 
 
 @pytest.mark.parametrize(

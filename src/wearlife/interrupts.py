@@ -4,14 +4,16 @@
 that record the signal and raise :class:`KeyboardInterrupt` (SIGINT) or :class:`Terminated`
 (SIGTERM) at the next Python instruction, so the output folder's clean-up
 (:func:`wearlife.outdir.claim_output`) runs for both. A signal that lands where Python cannot
-raise (a callback of compiled code or a finaliser: "Exception ignored ...") stays recorded;
-:func:`raise_pending` raises it again before a command reports success, so an interrupted
-command never ends with its results written and status 0.
+raise (a callback of compiled code or a finaliser, such as numba writing its object cache)
+stays recorded, and Python's report of it ("Exception ignored in ...", with a traceback) is
+kept off the terminal; :func:`raise_pending` raises it again before a command reports
+success, so an interrupted command never ends with its results written and status 0.
 """
 
 from __future__ import annotations
 
 import signal
+import sys
 import threading
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -39,6 +41,17 @@ def _handler(signum: int, frame: FrameType | None) -> None:
     _raise(signum)
 
 
+def _quiet_unraisable(previous):
+    """An unraisable-exception hook that drops the interrupts :func:`_handler` recorded."""
+
+    def hook(unraisable) -> None:
+        if _received and isinstance(unraisable.exc_value, (Terminated, KeyboardInterrupt)):
+            return  # recorded: raise_pending raises it where Python can
+        previous(unraisable)
+
+    return hook
+
+
 def raise_pending() -> None:
     """Raise the interrupt recorded by the handlers, if any (see the module docstring)."""
     if _received:
@@ -53,9 +66,12 @@ def handling() -> Iterator[None]:
         return
     _received.clear()
     previous = {s: signal.signal(s, _handler) for s in (signal.SIGINT, signal.SIGTERM)}
+    previous_hook = sys.unraisablehook
+    sys.unraisablehook = _quiet_unraisable(previous_hook)
     try:
         yield
     finally:
         for s, handler in previous.items():
             signal.signal(s, handler)
+        sys.unraisablehook = previous_hook
         _received.clear()
