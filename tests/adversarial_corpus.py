@@ -428,6 +428,16 @@ def _scenarios() -> list[Case]:
             timeout_s=20,
         )
 
+    @add("scheduler accepts and never answers, 1 s wait", "dask")
+    def _(tmp):
+        server = silent_server()
+        address = server.__enter__()
+        return Scenario(
+            _sweep(buoy_case(tmp), tmp, "--scheduler", address, "--connect-timeout", "1"),
+            context=lambda: _closing(server),
+            timeout_s=10,
+        )
+
     # strict JSON, BOM, probability sums
     @add("life --json with an infinite life", "json")
     def _(tmp):

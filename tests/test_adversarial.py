@@ -9,9 +9,16 @@ from adversarial_corpus import CASES, apply, snapshot
 from wearlife.cli import main
 
 IN_PROCESS = [c for c in CASES if not c.subprocess_only]
+#: Cases that wait out a default time-out (10 s of a silent scheduler); the same boundary is
+#: checked fast with a short --connect-timeout (the corpus's "1 s wait" case)
+SLOW = {"scheduler accepts and never answers"}
 
 
-@pytest.mark.parametrize("case", IN_PROCESS, ids=[c.name for c in IN_PROCESS])
+@pytest.mark.parametrize(
+    "case",
+    [pytest.param(c, marks=pytest.mark.slow) if c.name in SLOW else c for c in IN_PROCESS],
+    ids=[c.name for c in IN_PROCESS],
+)
 def test_adversarial_case_is_clean(case, tmp_path, monkeypatch, capsys):
     scenario = case.build(tmp_path)
     apply(scenario, setattr_=monkeypatch.setattr, setitem=monkeypatch.setitem)

@@ -238,15 +238,15 @@ def test_no_case_module_imports_another(graph):
     assert case_module_imports(graph) == []
 
 
-def test_a_case_module_importing_another_fails_the_check(tmp_path, graph):
-    edges = import_graph(_tree_with(tmp_path, {"cases/_probe.py": "from .wec import run\n"}))
+def test_a_case_module_importing_another_fails_the_check(graph):
+    edges = _graph_with(graph, {"cases/_probe.py": "from .wec import run\n"})
     assert case_module_imports(edges) == ["wearlife.cases._probe:1 imports wearlife.cases.wec"]
 
 
-def test_the_runner_importing_a_case_module_fails_the_check(tmp_path, graph):
+def test_the_runner_importing_a_case_module_fails_the_check(graph):
     probe = "from .wec import run\n"
     text = (SRC / "cases" / "machine.py").read_text(encoding="utf-8") + probe
-    edges = import_graph(_tree_with(tmp_path, {"cases/machine.py": text}))
+    edges = _graph_with(graph, {"cases/machine.py": text})
     assert [m for m in case_module_imports(edges) if m.endswith("imports wearlife.cases.wec")]
 
 
@@ -265,16 +265,17 @@ def test_the_front_door_imports_no_wearlife_module_at_import(path):
     assert not [n for n in names if n.startswith(ROOT)]
 
 
-def _tree_with(tmp_path: Path, files: dict[str, str]) -> Path:
-    """A copy of the package's tree with ``files`` (relative path -> source) added."""
-    src = tmp_path / "wearlife"
-    for path in SRC.rglob("*.py"):
-        target = src / path.relative_to(SRC)
-        target.parent.mkdir(parents=True, exist_ok=True)
-        target.write_text(path.read_text(encoding="utf-8"), encoding="utf-8")
+def _graph_with(graph: list[Import], files: dict[str, str]) -> list[Import]:
+    """``graph`` with ``files`` (relative path -> source) added or replaced (only they parsed)."""
+    replaced = {_module_name(SRC / rel, SRC) for rel in files}
+    edges = [edge for edge in graph if edge.module not in replaced]
     for rel, text in files.items():
-        (src / rel).write_text(text, encoding="utf-8")
-    return src
+        path = SRC / rel
+        module = _module_name(path, SRC)
+        tree = ast.parse(text, filename=rel)
+        for target, line in _imports_of(tree, module, path.name == "__init__.py", SRC):
+            edges.append(Import(module, target, line))
+    return edges
 
 
 @pytest.mark.parametrize(
@@ -298,24 +299,23 @@ def _tree_with(tmp_path: Path, files: dict[str, str]) -> Path:
         ("cases/_probe2.py", "import wearlife.sweep.engine\n", "cases may not import sweep"),
     ],
 )
-def test_a_contract_breaking_import_fails_the_check(tmp_path, graph, rel, text, expected):
-    edges = import_graph(_tree_with(tmp_path, {rel: text}))
+def test_a_contract_breaking_import_fails_the_check(graph, rel, text, expected):
+    edges = _graph_with(graph, {rel: text})
     bad = sorted(set(layer_violations(edges)) - set(layer_violations(graph)))
     assert len(bad) == 1
     assert expected in bad[0]
     assert bad[0].startswith(f"wearlife.{rel[:-3].replace('/', '.')}:")
 
 
-def test_a_cycle_and_a_heavy_import_fail_the_check(tmp_path, graph):
-    src = _tree_with(
-        tmp_path,
+def test_a_cycle_and_a_heavy_import_fail_the_check(graph):
+    edges = _graph_with(
+        graph,
         {
             # two physics packages importing each other: each import alone is allowed
             "waves/_probe.py": "from wearlife.wear import archard\n",
             "wear/_probe.py": "from wearlife.waves import spectra\nimport pydantic\n",
         },
     )
-    edges = import_graph(src)
     assert layer_violations(edges) == layer_violations(graph)  # peers of one layer
     assert package_cycles(graph) == []
     assert any({"waves", "wear"} <= set(c) for c in package_cycles(edges))
@@ -325,7 +325,7 @@ def test_a_cycle_and_a_heavy_import_fail_the_check(tmp_path, graph):
     ]
 
 
-def test_type_checking_imports_are_annotations_only(tmp_path, graph):
+def test_type_checking_imports_are_annotations_only(graph):
     text = (
         "from typing import TYPE_CHECKING\n"
         "if TYPE_CHECKING:\n"
@@ -333,7 +333,7 @@ def test_type_checking_imports_are_annotations_only(tmp_path, graph):
         "else:\n"
         "    from wearlife.plots import wec\n"
     )
-    edges = import_graph(_tree_with(tmp_path, {"waves/_probe.py": text}))
+    edges = _graph_with(graph, {"waves/_probe.py": text})
     bad = sorted(set(layer_violations(edges)) - set(layer_violations(graph)))
     assert bad == ["wearlife.waves._probe:5 imports wearlife.plots (waves may not import plots)"]
 

@@ -96,6 +96,7 @@ FLAGS = (
 )
 
 
+@pytest.mark.slow  # a browser start (about 10 s); the page's content is checked fast above
 @pytest.mark.skipif(CHROMIUM is None, reason="chromium not installed (.ci/run installs it)")
 def test_report_renders_in_chromium(wec_run, tmp_path):
     page = tmp_path / "report.html"

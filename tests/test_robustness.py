@@ -328,7 +328,8 @@ def test_an_interrupt_that_lands_in_a_finaliser_is_quiet_and_raised_after(
     ("signum", "delay", "status", "line"),
     [
         (signal.SIGTERM, 3.0, 143, "terminated"),
-        (signal.SIGINT, 5.0, 130, "interrupted"),
+        # the same boundary as SIGTERM, a 5 s wait: the whole suite checks it
+        pytest.param(signal.SIGINT, 5.0, 130, "interrupted", marks=pytest.mark.slow),
     ],
 )
 def test_a_real_signal_during_a_run_ends_it_and_removes_its_folder(
