@@ -161,6 +161,7 @@ def test_per_state_window_must_fit_the_per_state_duration(tmp_path):
         _short_case(tmp_path, long_term={"duration": 100.0})
 
 
+@pytest.mark.slow  # the whole command chain; the wec sweep's states are checked fast above
 def test_cli_sweep_and_reliability_on_the_wec(tmp_path):
     from wearlife.cli import main
 

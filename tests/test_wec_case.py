@@ -72,6 +72,7 @@ def test_wec_case_writes_the_issue_summary_keys(tmp_path):
     )
 
 
+@pytest.mark.slow  # two more 1500 s runs of the sphere; the bundled one's budget is checked fast
 @pytest.mark.parametrize("name", ["wec_sphere_excitation_latch.toml", "wec_sphere_energy_x2.toml"])
 def test_variant_examples_run_with_closed_budgets(tmp_path, name):
     """The shipped sensitivity/alternative-latching variants run and keep their budgets."""
