@@ -1,6 +1,6 @@
 """The one WEC runner's shared reports, on hand-made records (no simulation: closed forms).
 
-What every WEC case kind reports through :mod:`wearlife.cases.machine` is found by output tag:
+What every WEC case kind reports through :mod:`wearlife.machine_run` is found by output tag:
 the statistics window, the PTO's stroke (its tagged output, else its mount's x_a - x_b), oil
 conservation, pressures and the seal's columns only where the tags exist, and the energy
 budget keyed by component name. The runs of the three kinds (same numbers as before they
@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from wearlife.cases.machine import (
+from wearlife.machine_run import (
     MachineRun,
     Window,
     hydraulic_columns,

@@ -29,7 +29,7 @@ LAYERS: tuple[frozenset[str], ...] = tuple(
         "api",
         "sweep study",
         "cases",
-        "reliability published",
+        "reliability published machine_run",
         "config",
         "plots report",
         "wec",
@@ -157,23 +157,13 @@ def layer_violations(edges: list[Import]) -> list[str]:
     return bad
 
 
-#: The one WEC runner: the pipeline the WEC case kinds share, which each of them imports.
-RUNNER = f"{ROOT}.cases.machine"
-
-
 def case_module_imports(edges: list[Import]) -> list[str]:
-    """Imports of one case module by another (the registry in ``cases/__init__`` excepted).
-
-    Every case module may import the one runner (:data:`RUNNER`); the runner imports no case.
-    """
+    """Imports of one case module by another (the registry in ``cases/__init__`` excepted)."""
     prefix = f"{ROOT}.cases."
     return [
         f"{e.module}:{e.line} imports {e.target}"
         for e in edges
-        if e.module.startswith(prefix)
-        and e.target.startswith(prefix)
-        and e.module != e.target
-        and e.target != RUNNER
+        if e.module.startswith(prefix) and e.target.startswith(prefix) and e.module != e.target
     ]
 
 
@@ -244,10 +234,11 @@ def test_a_case_module_importing_another_fails_the_check(graph):
 
 
 def test_the_runner_importing_a_case_module_fails_the_check(graph):
-    probe = "from .wec import run\n"
-    text = (SRC / "cases" / "machine.py").read_text(encoding="utf-8") + probe
-    edges = _graph_with(graph, {"cases/machine.py": text})
-    assert [m for m in case_module_imports(edges) if m.endswith("imports wearlife.cases.wec")]
+    """The one WEC runner, which every WEC case kind imports, sits below ``cases/``."""
+    text = (SRC / "machine_run.py").read_text(encoding="utf-8") + "from .cases import wec\n"
+    edges = _graph_with(graph, {"machine_run.py": text})
+    bad = sorted(set(layer_violations(edges)) - set(layer_violations(graph)))
+    assert len(bad) == 1 and "machine_run may not import cases" in bad[0]
 
 
 def test_physics_imports_no_plots_schemas_or_cli(graph):

@@ -3,7 +3,7 @@
 sea state -> random-phase harmonics -> excitation force (shipped hemisphere table) ->
 Cummins body (state-space radiation) + the machine's components (:func:`machine_components`:
 the ``[pto]``, ``[buoy]`` drag and ``[end_stops]`` tables translated to a component list) and
-latching, run by the one WEC runner (:mod:`wearlife.cases.machine`: simulation, statistics
+latching, run by the one WEC runner (:mod:`wearlife.machine_run`: simulation, statistics
 window, energy budget, seal wear and life, oil, accumulators, pressures, end stops, every
 output found by its tag) -> this kind's own part: the statistics, spectra and the comparison
 with Yang, Hals & Moan's Table 1 (:data:`PAPER_TABLE1`).
@@ -20,7 +20,19 @@ from dataclasses import dataclass, replace
 import numpy as np
 import xarray as xr
 
-from wearlife.cases.machine import (
+from wearlife.config import LoadedCase
+from wearlife.config.wec import KIND, WecCase, pto_from_config, swept_sea_state
+from wearlife.config.wec_linear import SeaStateSection
+from wearlife.config.wec_settings import StateControl, state_controls
+from wearlife.constants import RHO_SEAWATER
+from wearlife.dynamics.end_stops import EndStops
+from wearlife.errors import SimulationError
+from wearlife.hydraulics.latching import Latching
+from wearlife.hydraulics.pto import PTO
+from wearlife.hydro.buoy import case_hydrodynamics, excitation_force, hydro_summary
+from wearlife.hydro.coefficients import HeaveCoefficients
+from wearlife.hydro.state_space import RadiationStateSpace
+from wearlife.machine_run import (
     MachineCase,
     MachineRun,
     accumulators,
@@ -35,18 +47,6 @@ from wearlife.cases.machine import (
     tagged_figures,
     window_energy,
 )
-from wearlife.config import LoadedCase
-from wearlife.config.wec import KIND, WecCase, pto_from_config, swept_sea_state
-from wearlife.config.wec_linear import SeaStateSection
-from wearlife.config.wec_settings import StateControl, state_controls
-from wearlife.constants import RHO_SEAWATER
-from wearlife.dynamics.end_stops import EndStops
-from wearlife.errors import SimulationError
-from wearlife.hydraulics.latching import Latching
-from wearlife.hydraulics.pto import PTO
-from wearlife.hydro.buoy import case_hydrodynamics, excitation_force, hydro_summary
-from wearlife.hydro.coefficients import HeaveCoefficients
-from wearlife.hydro.state_space import RadiationStateSpace
 from wearlife.plots import pto as plots_pto
 from wearlife.plots import wec as plots_wec
 from wearlife.reliability.extremes import peak_extras, stop_extras
@@ -258,7 +258,7 @@ def simulate_model(
     ``sea_cfg`` (default the case's ``[sea_state]``) gives the statistics window. ``run``
     (one sea state, model built first so its sea is checked before the run) and
     :func:`simulate_sea_state` (sweeps, via :func:`state_model`) both use it; both integrate
-    in chunks (:func:`wearlife.cases.machine.simulate_case`).
+    in chunks (:func:`wearlife.machine_run.simulate_case`).
     """
     sea_cfg = cfg.sea_state if sea_cfg is None else sea_cfg
     return WecRun(model=model, machine=run_machine(machine_case(cfg, model, sea_cfg, duration)))
@@ -299,7 +299,7 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecCase) -> StateResult:
     (:func:`mean_sealed_pressure`) of
     the statistics window, exactly as ``wearlife run`` computes them for that sea state, with
     the state's ``[control]`` settings in the extras (``control.*``) and the mean absorbed and
-    generator power (:func:`wearlife.cases.machine.mean_powers`). With ``[end_stops]`` the
+    generator power (:func:`wearlife.machine_run.mean_powers`). With ``[end_stops]`` the
     extras also hold the end-stop contacts of the whole record
     (:func:`wearlife.wec.large_motion.end_stop_contacts`: count, largest peak force and
     impact speed, energy dissipated in the stops), as ``wearlife run``'s ``end_stops``, and the

@@ -30,21 +30,6 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-from wearlife.cases.machine import (
-    MachineCase,
-    accumulators,
-    analyse_seals,
-    end_stop_extras,
-    end_stops,
-    energy_balance,
-    hydraulic_columns,
-    oil_conservation,
-    pressures,
-    run_machine,
-    seal_summary,
-    tagged_figures,
-)
-from wearlife.cases.machine import analyse_wear as analyse_machine_wear
 from wearlife.config import LoadedCase
 from wearlife.config.bodies import FIXED, HydroBodiesSection, bodies_dataset
 from wearlife.config.components import build_components
@@ -60,6 +45,21 @@ from wearlife.hydro.fit_quality import check_fits
 from wearlife.hydro.frequency_response import LinearPTO as FrequencyPTO
 from wearlife.hydro.frequency_response import frequency_response
 from wearlife.hydro.state_space import AUTO, RadiationStateSpaceMIMO
+from wearlife.machine_run import (
+    MachineCase,
+    accumulators,
+    analyse_seals,
+    end_stop_extras,
+    end_stops,
+    energy_balance,
+    hydraulic_columns,
+    oil_conservation,
+    pressures,
+    run_machine,
+    seal_summary,
+    tagged_figures,
+)
+from wearlife.machine_run import analyse_wear as analyse_machine_wear
 from wearlife.plots import wec as plots_wec
 from wearlife.reliability.long_term import (
     SEAL_SEALED_SLIDING,

@@ -4,7 +4,7 @@ sea state -> harmonics (random phases) -> excitation force (shipped hemisphere t
 Cummins body with state-space radiation and the machine's components
 (:func:`machine_components`: the ``[pto]`` and ``[end_stops]`` tables translated to a
 component list, then any ``[[components]]`` on the buoy: a mooring, ...), run by the one WEC
-runner (:mod:`wearlife.cases.machine`: simulation, statistics window, end stops, energy
+runner (:mod:`wearlife.machine_run`: simulation, statistics window, end stops, energy
 residual and, with a ``[wear]`` table, sliding, wear and life; every output found by its tag)
 -> this kind's own part: the motion statistics, the spectra and the discretised sea's check.
 """
@@ -14,17 +14,17 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from wearlife.cases.machine import (
+from wearlife.config import LoadedCase
+from wearlife.config.wec_linear import KIND, PAPER_HALF_STROKE, WecLinearCase
+from wearlife.hydro.buoy import case_hydrodynamics, excitation_force, hydro_summary
+from wearlife.hydro.report import hydro_datasets
+from wearlife.machine_run import (
     MachineCase,
     analyse_wear,
     end_stops,
     energy_balance,
     run_machine,
 )
-from wearlife.config import LoadedCase
-from wearlife.config.wec_linear import KIND, PAPER_HALF_STROKE, WecLinearCase
-from wearlife.hydro.buoy import case_hydrodynamics, excitation_force, hydro_summary
-from wearlife.hydro.report import hydro_datasets
 from wearlife.plots import wec as plots_wec
 from wearlife.results import HEAVE_LONG_NAMES, CaseResult, annotate
 from wearlife.stats import moments
