@@ -42,6 +42,7 @@ from wearlife.plots import pto as plots_pto
 from wearlife.progress import task as progress_task
 from wearlife.reliability.motion_life import MotionWearAnalysis, analyse_motion
 from wearlife.stats import moments
+from wearlife.tribology.seal_friction import mean_sealed_pressure
 from wearlife.waves.synthesis import WaveComponents
 from wearlife.wec.component import Component, pto_component
 from wearlife.wec.end_stops import EndStopsComponent
@@ -65,6 +66,7 @@ __all__ = [
     "pressures",
     "run_machine",
     "seal_summary",
+    "sealed_pressure",
     "stroke_of",
     "tagged_figures",
     "window_energy",
@@ -246,6 +248,27 @@ def analyse_seals(
         for c in run.case.machine.components
         if run.sim.tagged("seal_normal_force", c.name)
     }
+
+
+def sealed_pressure(run: MachineRun, component: Component | None = None) -> float:
+    r"""Mean sealed pressure :math:`P = E[\Delta p \tanh(\Delta p/\delta_p)]` of a seal [Pa].
+
+    Over the statistics window, :math:`\Delta p` the output of ``component`` (default the PTO)
+    tagged ``sealed_pressure`` (:math:`p_A - p_B`) and :math:`\delta_p` its seal's pressure
+    regularisation; 0 for a component without a hydraulic seal (a linear PTO). The normal
+    force is :math:`N = F_{pre} + k_p\,\Delta p \tanh(\Delta p/\delta_p)` (Yang, Hals & Moan
+    after eq. 10, :func:`wearlife.tribology.seal_friction.seal_normal_force`), so the mean
+    contact pressure is exactly :math:`p = F_{pre}/A_{con} + (k_p/A_{con})\,P`: the
+    ``p_pre + c P`` of the probabilistic life
+    (:func:`wearlife.tribology.seal_friction.mean_sealed_pressure`).
+    """
+    component = run.pto if component is None else component
+    params = getattr(component, "pto", None)
+    names = run.sim.tagged("sealed_pressure", component.name)
+    if not names or not isinstance(params, PTO):
+        return 0.0
+    dp = run.sim.output(names[0])[run.window.sel]
+    return mean_sealed_pressure(dp, params.seal.pressure_regularisation)
 
 
 def _span(run: MachineRun) -> float:

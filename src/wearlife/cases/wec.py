@@ -44,6 +44,7 @@ from wearlife.machine_run import (
     oil_conservation,
     pressures,
     run_machine,
+    sealed_pressure,
     tagged_figures,
     window_energy,
 )
@@ -53,12 +54,10 @@ from wearlife.reliability.extremes import peak_extras, stop_extras
 from wearlife.reliability.long_term import StateResult, state_failure
 from wearlife.results import HEAVE_LONG_NAMES, CaseResult, annotate
 from wearlife.stats import moments
-from wearlife.tribology.seal_friction import mean_sealed_pressure as mean_sealed_pressure_of
 from wearlife.waves.analysis import record_spectrum, spectral_peak
 from wearlife.waves.scatter import SeaState
 from wearlife.waves.sea import ramp_factor, sea_of
 from wearlife.waves.synthesis import WaveComponents, warn_if_repeating
-from wearlife.wear.cycles import select_window
 from wearlife.wec.body import Body
 from wearlife.wec.component import pto_component
 from wearlife.wec.forces import QuadraticDrag
@@ -77,7 +76,6 @@ __all__ = [
     "WecRun",
     "machine_case",
     "machine_components",
-    "mean_sealed_pressure",
     "model_from_config",
     "run",
     "sea_state_for",
@@ -264,28 +262,6 @@ def simulate_model(
     return WecRun(model=model, machine=run_machine(machine_case(cfg, model, sea_cfg, duration)))
 
 
-def _window(sea_cfg: SeaStateSection, t: np.ndarray) -> tuple[float, float]:
-    return sea_cfg.stats_window or (float(t[0]), float(t[-1]))
-
-
-def mean_sealed_pressure(cfg: WecCase, sea_cfg: SeaStateSection, sim: WecResult) -> float:
-    r"""Mean sealed pressure :math:`P` of the seal over the statistics window [Pa].
-
-    :math:`\Delta p` is the run's ``sealed_pressure`` output (the PTO's :math:`p_A - p_B`).
-
-    The normal force is :math:`N = F_{pre} + k_p\,\Delta p \tanh(\Delta p/\delta_p)`
-    (Yang, Hals & Moan after eq. 10,
-    :func:`wearlife.tribology.seal_friction.seal_normal_force`) with
-    :math:`\Delta p = p_A - p_B`, so with :math:`P = E[\Delta p\tanh(\Delta p/\delta_p)]`
-    the mean contact pressure is exactly :math:`p = F_{pre}/A_{con} + (k_p/A_{con})\,P`,
-    i.e. the ``p_pre + c P`` of the probabilistic life with :math:`p_{pre} = F_{pre}/A_{con}`
-    and :math:`c = k_p / A_{con}`.
-    """
-    sel = select_window(sim.time, _window(sea_cfg, sim.time))
-    dp = sim.by_tag("sealed_pressure")[sel]
-    return mean_sealed_pressure_of(dp, cfg.pto.seal.pressure_regularisation)
-
-
 def sea_state_for(cfg: WecCase, sea_state: SeaState, seed: int) -> SeaStateSection:
     """``[sea_state]`` of the case for one sea state of a sweep (:func:`swept_sea_state`)."""
     return swept_sea_state(cfg.sea_state, cfg.long_term, sea_state, seed)
@@ -296,7 +272,7 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecCase) -> StateResult:
 
     Returns the mean sliding speed :math:`E[s]\,\nu`, the mean contact pressure, the wear rate
     :math:`K p v` (Yang, Hals & Moan eq. 21) and the mean sealed pressure
-    (:func:`mean_sealed_pressure`) of
+    (:func:`wearlife.machine_run.sealed_pressure`) of
     the statistics window, exactly as ``wearlife run`` computes them for that sea state, with
     the state's ``[control]`` settings in the extras (``control.*``) and the mean absorbed and
     generator power (:func:`wearlife.machine_run.mean_powers`). With ``[end_stops]`` the
@@ -311,43 +287,39 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecCase) -> StateResult:
         wec = simulate_sea_state(cfg, sea_cfg)
     except SimulationError as exc:
         raise state_failure(sea_state, seed, exc) from exc
-    sim, stops = wec.sim, wec.machine.stops
-    wear = analyse_wear(wec.machine)
-    result = wear.state_result(mean_sealed_pressure=mean_sealed_pressure(cfg, sea_cfg, sim))
+    machine = wec.machine
+    sim, stops = wec.sim, machine.stops
+    wear = analyse_wear(machine)
+    result = wear.state_result(mean_sealed_pressure=sealed_pressure(machine))
     extras = {
         **result.extras,
         "period_simulated": sea_cfg.Tp if sea_cfg.spectrum == "jonswap" else sea_cfg.T2,
         "velocity_std": float(np.std(wear.timeseries["velocity"].values)),
         "position_std": float(np.std(wear.timeseries["position"].values)),
         "position_max_abs": float(np.max(np.abs(wear.timeseries["position"].values))),
-        "latched_fraction": float(
-            np.mean(sim.clamped[select_window(sim.time, _window(sea_cfg, sim.time))])
-        ),
+        "latched_fraction": float(np.mean(sim.clamped[machine.window.sel])),
         "fallback_steps": float(sim.fallback_steps),
-        "energy_residual": window_energy(wec.machine)["balance_residual"],
-        "oil_relative_change": oil_conservation(wec.machine)["relative_change"],
-        **mean_powers(wec.machine),
+        "energy_residual": window_energy(machine)["balance_residual"],
+        "oil_relative_change": oil_conservation(machine)["relative_change"],
+        **mean_powers(machine),
         **({} if wec.model.control is None else wec.model.control.extras()),
-        **end_stop_extras(wec.machine),
+        **end_stop_extras(machine),
         **(
             {}
             if stops is None
-            else _peak_extras(sim, sea_cfg, stops, wec.mass + wec.coeffs.added_mass_inf)
+            else _peak_extras(machine, stops, wec.mass + wec.coeffs.added_mass_inf)
         ),
     }
     return replace(result, extras=extras)
 
 
-def _peak_extras(
-    sim: WecResult, sea_cfg: SeaStateSection, stops: EndStops, mass: float
-) -> dict[str, float]:
+def _peak_extras(machine: MachineRun, stops: EndStops, mass: float) -> dict[str, float]:
     """Peak tails of the heave over the statistics window, the stops, impacting mass, sigma_v.
 
     :func:`wearlife.reliability.extremes.peak_extras`: the extremes of the state over its real
     duration (``[long_term] state_duration``) follow from them after the sweep.
     """
-    window = _window(sea_cfg, sim.time)
-    sel = select_window(sim.time, window)
+    sim, window, sel = machine.sim, machine.window.span, machine.window.sel
     tails = peak_extras(sim.position[sel], window[1] - window[0], (stops.lower, stops.upper))
     if not tails:
         return {}

@@ -47,6 +47,7 @@ from wearlife.hydro.frequency_response import frequency_response
 from wearlife.hydro.state_space import AUTO, RadiationStateSpaceMIMO
 from wearlife.machine_run import (
     MachineCase,
+    MachineRun,
     accumulators,
     analyse_seals,
     end_stop_extras,
@@ -57,6 +58,7 @@ from wearlife.machine_run import (
     pressures,
     run_machine,
     seal_summary,
+    sealed_pressure,
     tagged_figures,
 )
 from wearlife.machine_run import analyse_wear as analyse_machine_wear
@@ -71,7 +73,6 @@ from wearlife.reliability.long_term import (
 from wearlife.reliability.motion_life import MotionWearAnalysis, seals_summary
 from wearlife.results import CaseResult, annotate
 from wearlife.stats import moments
-from wearlife.tribology.seal_friction import mean_sealed_pressure
 from wearlife.waves.scatter import SeaState
 from wearlife.waves.sea import ramp_factor, sea_of
 from wearlife.waves.synthesis import WaveComponents, warn_if_repeating
@@ -80,7 +81,7 @@ from wearlife.wec.end_stops import EndStopsComponent
 from wearlife.wec.forces import LinearPTO
 from wearlife.wec.hydraulic_pto import HydraulicPTO
 from wearlife.wec.linkage_cylinder import LinkageCylinder
-from wearlife.wec.model import ROTATIONS, Excitation, WecMachine, WecResult
+from wearlife.wec.model import ROTATIONS, Excitation, WecMachine
 from wearlife.wec.multibody import excitation_forces, multibody
 
 __all__ = ["KIND", "BodiesModel", "machine_case", "model_from_config", "run", "state_model"]
@@ -258,9 +259,7 @@ def _stroke_check(model: BodiesModel, xr_: np.ndarray) -> dict[str, float]:
     return out
 
 
-def _seal_extras(
-    model: BodiesModel, sim: WecResult, sel: Any, seals: dict[str, MotionWearAnalysis]
-) -> dict[str, float]:
+def _seal_extras(run: MachineRun, seals: dict[str, MotionWearAnalysis]) -> dict[str, float]:
     r"""Each seal's wear rate, sliding speed :math:`v_k` and :math:`P_k v_k` [Pa m/s] (extras).
 
     :math:`P_k = E[\Delta p \tanh(\Delta p/\delta_p)]` of its own cylinder (0 without a
@@ -269,15 +268,9 @@ def _seal_extras(
     (:func:`wearlife.reliability.aggregation.seal_aggregates`).
     """
     extras = {}
-    by_name = {c.name: c for c in model.machine.components}
+    by_name = {c.name: c for c in run.case.machine.components}
     for name, a in seals.items():
-        pto = getattr(by_name[name], "pto", None)
-        dp_name = sim.tagged("sealed_pressure", name)
-        sealed = (
-            mean_sealed_pressure(sim.output(dp_name[0])[sel], pto.seal.pressure_regularisation)
-            if dp_name and isinstance(pto, PTO)
-            else 0.0
-        )
+        sealed = sealed_pressure(run, by_name[name])
         v = a.sliding.mean_speed
         extras |= {
             SEAL_WEAR_RATE + name: a.life.wear_rate,
@@ -311,14 +304,9 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecBodiesCase) -> StateResu
         run = run_machine(machine_case(cfg, model, sea_cfg))
     except SimulationError as exc:
         raise state_failure(sea_state, seed, exc) from exc
-    sim, sel = run.sim, run.window.sel
+    sel = run.window.sel
     wear = analyse_machine_wear(run)
-    sealed = 0.0
-    dp_name = sim.tagged("sealed_pressure", run.pto.name)
-    if dp_name and model.pto is not None:
-        dp = sim.output(dp_name[0])[sel]
-        sealed = mean_sealed_pressure(dp, model.pto.seal.pressure_regularisation)
-    result = wear.state_result(mean_sealed_pressure=sealed)
+    result = wear.state_result(mean_sealed_pressure=sealed_pressure(run))
     stroke = run.stroke[sel]
     energy = energy_balance(run)
     extras = {
@@ -332,7 +320,7 @@ def state_model(sea_state: SeaState, seed: int, cfg: WecBodiesCase) -> StateResu
     }
     seals = analyse_seals(run, wear)
     if len(seals) > 1:
-        extras |= _seal_extras(model, sim, sel, seals)
+        extras |= _seal_extras(run, seals)
     if model.pto is not None:
         extras["beyond_half_stroke_fraction"] = _stroke_check(model, stroke)[
             "beyond_half_stroke_fraction"
