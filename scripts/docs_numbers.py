@@ -223,14 +223,18 @@ def group_long_term(workers: int = 2) -> dict[str, dict[str, Any]]:
     return out
 
 
+def _script(name: str) -> Any:
+    """The module ``scripts/<name>.py`` (its ``numbers()`` gives a docs group)."""
+    spec = importlib.util.spec_from_file_location(name, ROOT / "scripts" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module  # a dataclass of the script resolves annotations through it
+    spec.loader.exec_module(module)
+    return module
+
+
 def group_diesel() -> dict[str, dict[str, Any]]:
     """docs/diesel.md, section 3.3: the numbers of ``scripts/diesel_friction_suspects.py``."""
-    path = ROOT / "scripts" / "diesel_friction_suspects.py"
-    spec = importlib.util.spec_from_file_location("diesel_friction_suspects", path)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module  # its dataclass resolves annotations through it
-    spec.loader.exec_module(module)
-    out = module.numbers()
+    out = _script("diesel_friction_suspects").numbers()
     out.update(_diesel_new_face_sensitivity())
     return out
 
@@ -307,11 +311,7 @@ def group_flap(workers: int = 2) -> dict[str, dict[str, Any]]:
 
 def group_control() -> dict[str, dict[str, Any]]:
     """docs/control.md: the numbers of ``scripts/control_per_state.py``."""
-    path = ROOT / "scripts" / "control_per_state.py"
-    spec = importlib.util.spec_from_file_location("control_per_state", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module.numbers()
+    return _script("control_per_state").numbers()
 
 
 #: What a design that fails a constraint of the bundled study's is called in docs/study.md.
