@@ -12,13 +12,12 @@ import copy
 import tomllib
 from pathlib import Path
 
-import numpy as np
 import pytest
 
+from heave_rig import heave_rig
 from paper_pto import paper_pto
 from wearlife.config import guards, load_case, parse_case
 from wearlife.dynamics.end_stops import EndStops
-from wearlife.wec.body import Body
 from wearlife.wec.end_stops import EndStopsComponent
 from wearlife.wec.forces import LinearPTO, QuadraticDrag
 from wearlife.wec.hydraulic_pto import HYDRAULIC_STEP, HydraulicPTO
@@ -93,14 +92,7 @@ def test_the_bundled_case_costs_what_it_did_when_the_cost_followed_the_kind():
 
 
 def test_the_columns_a_component_declares_are_those_a_run_keeps():
-    rig = Body.heave(
-        mass=1.0,
-        added_mass_inf=0.0,
-        stiffness=1.0,
-        ar=np.zeros((0, 0)),
-        br=np.zeros(0),
-        cr=np.zeros(0),
-    )
+    rig = heave_rig()
     parts = (
         HydraulicPTO(pto=paper_pto()),
         QuadraticDrag(coefficient=100.0),

@@ -51,6 +51,7 @@ import math
 import numpy as np
 import pytest
 
+from heave_rig import heave_rig
 from wearlife.hydraulics.accumulator import Accumulator
 from wearlife.hydraulics.chamber import Cylinder
 from wearlife.hydraulics.check_valve import CheckValve, laminar_slope
@@ -143,14 +144,7 @@ def test_reduced_configuration_is_a_maxwell_element_of_comparable_size():
 def test_rig_force_and_valve_loss_match_linearised_impedance(omega):
     """Prescribed X = a sin ωt: chamber force = −Z iω X̂; dissipation = ½ Re Z ω² a²."""
     amplitude, period = 0.01, 2.0 * math.pi / omega
-    body = Body.heave(
-        mass=1.0,
-        added_mass_inf=0.0,
-        stiffness=1.0,
-        ar=np.zeros((0, 0)),
-        br=np.zeros(0),
-        cr=np.zeros(0),
-    )
+    body = heave_rig()
     res = simulate(
         WecMachine(body=body, components=(HydraulicPTO(pto=LINEAR_PTO),)),
         duration=20.0 + 5 * period,

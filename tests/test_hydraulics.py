@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 from matplotlib.figure import Figure
 
+from heave_rig import heave_rig
 from paper_pto import paper_pto
 from wearlife.errors import InputError, SimulationError
 from wearlife.hydraulics.accumulator import (
@@ -27,7 +28,6 @@ from wearlife.hydraulics.check_valve import (
 from wearlife.hydraulics.oil import Oil
 from wearlife.plots.pto import valve_characteristic_figure
 from wearlife.tribology.seal_friction import seal_friction_force, seal_normal_force
-from wearlife.wec.body import Body
 from wearlife.wec.hydraulic_pto import HydraulicPTO
 from wearlife.wec.model import WecMachine, simulate
 
@@ -137,14 +137,7 @@ def test_closed_chambers_are_the_oil_spring_of_merritt():
     -(beta A_A^2 / V_A0 + beta A_B^2 / V_B0) X."""
     base = paper_pto()
     pto = dataclasses.replace(base, valve=dataclasses.replace(base.valve, cracking_pressure=1e9))
-    rig = Body.heave(
-        mass=1.0,
-        added_mass_inf=0.0,
-        stiffness=1.0,
-        ar=np.zeros((0, 0)),
-        br=np.zeros(0),
-        cr=np.zeros(0),
-    )
+    rig = heave_rig()
     cyl, beta = pto.cylinder, pto.oil.bulk_modulus
     va0 = cyl.dead_volume + cyl.piston_area * cyl.stroke / 2.0
     vb0 = cyl.dead_volume + cyl.annulus_area * cyl.stroke / 2.0

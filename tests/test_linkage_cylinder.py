@@ -19,20 +19,18 @@ import numpy as np
 import pytest
 
 from flap_cases import BARRELS, FLAP, HINGE, ROD_END, flap_pto, oswec_dataset
+from heave_rig import heave_rig
 from wearlife.errors import InputError
 from wearlife.reliability.life import time_to_wear_limit
 from wearlife.waves.sea import regular_sea
 from wearlife.wear.cycles import sliding_statistics
-from wearlife.wec.body import Body
 from wearlife.wec.hinged_body import hinged_body
 from wearlife.wec.linkage_cylinder import Linkage, LinkageCylinder
 from wearlife.wec.model import Excitation, WecMachine, simulate
 from wearlife.wec.multibody import excitation_forces
 
 #: a one-DOF body for the component's own checks
-RIG = Body.heave(
-    mass=1.0, added_mass_inf=0.0, stiffness=1.0, ar=np.zeros((0, 0)), br=np.zeros(0), cr=np.zeros(0)
-)
+RIG = heave_rig()
 
 
 def test_stroke_follows_the_cosine_law():

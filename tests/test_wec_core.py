@@ -10,13 +10,13 @@ import numpy as np
 import pytest
 from scipy import stats
 
+from heave_rig import heave_rig
 from paper_pto import paper_pto
 from surrogate_buoy import hemisphere_surrogate, surrogate_excitation
 from wearlife.errors import InputError, SimulationError
 from wearlife.hydraulics.accumulator import gas_pressure
 from wearlife.hydraulics.chamber import Cylinder
 from wearlife.hydraulics.latching import Latching
-from wearlife.wec.body import Body
 from wearlife.wec.forces import QuadraticDrag
 from wearlife.wec.hydraulic_pto import HydraulicPTO
 from wearlife.wec.latching import LatchController
@@ -25,9 +25,7 @@ from wearlife.wec.model import WecMachine, assemble, simulate
 LATCH = Latching(enabled=True, rule="duration", duration=6.0, position_limit=0.2)
 DURATION = 300.0
 #: a test rig: the body is not integrated when the motion is prescribed
-RIG = Body.heave(
-    mass=1.0, added_mass_inf=0.0, stiffness=1.0, ar=np.zeros((0, 0)), br=np.zeros(0), cr=np.zeros(0)
-)
+RIG = heave_rig()
 
 
 def simulate_wec(buoy, pto, excitation, *, latching=None, drag=None, **kw):

@@ -13,16 +13,14 @@ import dataclasses
 import numpy as np
 import pytest
 
+from heave_rig import heave_rig
 from paper_pto import paper_pto
-from wearlife.wec.body import Body
 from wearlife.wec.forces import QuadraticDrag
 from wearlife.wec.hydraulic_pto import HydraulicPTO, accumulator_check
 from wearlife.wec.model import WecMachine, simulate
 
 #: a test rig: the body is not integrated when the motion is prescribed
-RIG = Body.heave(
-    mass=1.0, added_mass_inf=0.0, stiffness=1.0, ar=np.zeros((0, 0)), br=np.zeros(0), cr=np.zeros(0)
-)
+RIG = heave_rig()
 PTO = paper_pto()
 
 
